@@ -1,0 +1,7 @@
+# Each subfolder with a CMakeLists.txt holds the benchmarks of one module.
+file(GLOB children LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(child ${children})
+  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()

@@ -7,6 +7,7 @@ packages=(
   libopencv-dev
   libnlopt-cxx-dev libtomlplusplus-dev libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+  slurm-wlm munge  # for the Slurm array test (tests/batch/slurm.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

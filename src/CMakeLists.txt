@@ -1,14 +1,16 @@
 # One library per module; the links below are the allowed dependency arrows.
 #   core <- robot_interface <- {world <- robot} ; {vision, neural} <- models ; experiment <- batch
 # neural and vision never link ODE; output never links world.
-foreach(module core robot world vision neural models/reentrant models/smm experiment batch output tuning)
+foreach(module core robot world vision neural models/reentrant models/smm experiment batch output tuning report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
 endforeach()
 
-if(TARGET cat_app)
+configure_file(version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
+if(TARGET cat_batch)
   add_executable(categorize main.cpp)
-  target_link_libraries(categorize PRIVATE cat_app)
+  target_include_directories(categorize PRIVATE ${CMAKE_BINARY_DIR}/generated)
+  target_link_libraries(categorize PRIVATE cat_batch cat_tuning cat_report cat_experiment cat_world CLI11::CLI11 opencv_core)
   set_target_properties(categorize PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endif()

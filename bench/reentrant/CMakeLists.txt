@@ -1,0 +1,2 @@
+add_executable(bench_reentrant step_bench.cpp)
+target_link_libraries(bench_reentrant PRIVATE cat_reentrant benchmark::benchmark_main)

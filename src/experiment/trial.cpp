@@ -1,0 +1,328 @@
+// src/experiment/trial.cpp: wires world and model for one trial and keeps the books.
+#include "experiment/trial.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <deque>
+#include <memory>
+
+#include "core/random.h"
+#include "output/files.h"
+#include "world/world.h"
+
+namespace categorize::experiment {
+
+namespace {
+
+// Pearson correlation of the last n samples of two series; 0 while undefined.
+double correlation(const std::deque<double>& a, const std::deque<double>& b) {
+  const double n = static_cast<double>(a.size());
+  if (a.size() < 2) return 0;
+  double ma = 0, mb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
+  ma /= n, mb /= n;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double da = a[i] - ma, db = b[i] - mb;
+    sab += da * db, saa += da * da, sbb += db * db;
+  }
+  if (saa <= 1e-300 || sbb <= 1e-300) return 0;
+  return sab / std::sqrt(saa * sbb);
+}
+
+// Tracks which object the robot is attending to, from ground truth, to label encounters.
+class EncounterBook {
+ public:
+  struct Outcomes {
+    const char* collected;  // gripped and lifted
+    const char* gripped;    // gripper closed on it, released
+    const char* neither;    // left without closing the gripper on it
+  };
+  EncounterBook(const RunParams& p, const world::World& w, Outcomes names)
+      : p_(p), w_(w), names_(names), per_kind_(w.kinds().size(), 0) {}
+  int current() const { return current_; }
+  void count_circling() { ++circling_; }
+
+  // Returns the object of the encounter now under way (-1 if none) after looking at the world.
+  int update() {
+    const auto pose = w_.robot_pose();
+    const auto& objects = w_.objects();
+    if (current_ >= 0) {
+      const auto& o = objects[current_];
+      if (!o.present || distance(pose, o) > p_.leave_distance) close();
+    }
+    if (current_ < 0) {
+      double best = p_.attend_distance;
+      for (std::size_t i = 0; i < objects.size(); ++i) {
+        const auto& o = objects[i];
+        if (!o.present) continue;
+        const double d = distance(pose, o);
+        const double bearing = std::remainder(std::atan2(o.y - pose.y, o.x - pose.x) - pose.heading, 2 * M_PI);
+        if (d < best && std::fabs(bearing) < p_.attend_angle) best = d, current_ = static_cast<int>(i);
+      }
+      if (current_ >= 0) circling_ = 0, gripped_ = collected_ = false;
+    }
+    if (current_ >= 0 && (w_.held_object() == current_ ||
+                          (w_.object_between_fingers() == current_ && w_.observation().gripper > 200)))
+      gripped_ = true;
+    return current_;
+  }
+  void collected() {
+    collected_ = true;
+    close();
+  }
+  void finish() {
+    if (current_ >= 0) close();
+  }
+  const std::vector<Encounter>& encounters() const { return done_; }
+  int count_of(const std::string& kind) const {
+    int n = 0;
+    for (const auto& e : done_) n += e.kind == kind;
+    return n;
+  }
+
+ private:
+  static double distance(const world::Pose& p, const world::ObjectState& o) { return std::hypot(o.x - p.x, o.y - p.y); }
+  void close() {
+    const auto& o = w_.objects()[current_];
+    Encounter e;
+    e.index = static_cast<int>(done_.size()) + 1;
+    e.kind_index = ++per_kind_[o.kind];
+    e.step = w_.steps();
+    e.object = current_;
+    e.kind = w_.kinds()[o.kind].name;
+    e.outcome = collected_ ? names_.collected : gripped_ ? names_.gripped : names_.neither;
+    e.steps_around = circling_;
+    done_.push_back(e);
+    current_ = -1;
+  }
+  const RunParams& p_;
+  const world::World& w_;
+  Outcomes names_;
+  std::vector<int> per_kind_;
+  std::vector<Encounter> done_;
+  int current_ = -1;
+  long circling_ = 0;
+  bool gripped_ = false, collected_ = false;
+};
+
+// objects.csv: where each object stood at the start (for the Fig 6 drawing)
+void write_layout(const world::World& w, TrialResult& r) {
+  std::string& rows = r.tables["objects.csv"];
+  const auto& objects = w.objects();
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    rows += fmt::format("{},{},{},{:.4f},{:.4f}\n", r.index, i, w.kinds()[objects[i].kind].name, objects[i].x,
+                        objects[i].y);
+}
+
+void trajectory_row(const world::World& w, std::int64_t trial, long step, std::string& rows) {
+  const auto pose = w.robot_pose();
+  const auto& obs = w.observation();
+  rows += fmt::format("{},{},{:.4f},{:.4f},{:.4f},{:.0f},{:.0f}\n", trial, step, pose.x, pose.y, pose.heading, obs.arm,
+                      obs.gripper);
+}
+
+bool finite(const reentrant::Probe& p) {
+  for (double x : {p.v1, p.v9, p.h1, p.h9, p.va2_inh, p.ha2_inh, p.value, p.V1H1, p.V9H9, p.H1V1, p.H9V9})
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+std::string weight_row(std::int64_t trial, long step, int explored, const reentrant::Probe& p) {
+  return fmt::format("{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
+                     trial, step, explored, p.V1H1, p.V9H9, p.V1H9, p.V9H1, p.H1V1, p.H9V9, p.H1V9, p.H9V1,
+                     p.V1_VA2inh, p.V9_VA2exc, p.H1_HA2inh, p.H9_HA2exc);
+}
+
+void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
+  world::World w(e.world, e.objects, r.seed);
+  write_layout(w, r);
+  reentrant::ReentrantModel model(e.reentrant, stream_seed(r.seed, 2));
+  EncounterBook book(e.run, w, {"collected", "explored", "ignored"});
+  std::string& trajectory = r.tables["trajectory.csv"];
+  std::string& sync = r.tables["sync.csv"];
+  std::string& weights = r.tables["weights.csv"];
+  std::deque<double> v1h1, v9h9, ha2, va2;
+  int explored = 0;
+  long step = 0;
+  weights += weight_row(r.index, 0, 0, model.probe());
+  for (; step < e.run.max_steps; ++step) {
+    if (stop.load(std::memory_order_relaxed)) throw std::runtime_error("interrupted");
+    const auto command = model.step(w.observation());
+    w.step(command);
+    steps_done.fetch_add(1, std::memory_order_relaxed);
+    const auto& p = model.probe();
+    if (!finite(p)) {
+      r.status = "failed", r.reason = fmt::format("NaN in the maps at step {}", step + 1);
+      break;
+    }
+    // book-keeping (ground truth: labels only)
+    const std::size_t before = book.encounters().size();
+    book.update();
+    if (w.held_object() >= 0 && w.held_object_lifted()) {
+      book.update();
+      w.take_held_object();
+      book.collected();
+    }
+    if (book.encounters().size() > before) {
+      const auto& last = book.encounters().back();
+      if (last.outcome != "ignored") weights += weight_row(r.index, step + 1, ++explored, p);
+    }
+    // synchronisation ([H] Figs 8, 9): products of mean area activities, sliding correlations
+    auto push = [&](std::deque<double>& q, double x) {
+      q.push_back(x);
+      if (static_cast<std::int64_t>(q.size()) > e.run.sync_window) q.pop_front();
+    };
+    push(v1h1, p.v1 * p.h1), push(v9h9, p.v9 * p.h9), push(ha2, p.ha2_inh), push(va2, p.va2_inh);
+    if ((step + 1) % e.run.trajectory_every == 0) {
+      trajectory_row(w, r.index, step + 1, trajectory);
+      sync += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", r.index, step + 1, v1h1.back(), v9h9.back(),
+                          correlation(v1h1, v9h9), p.ha2_inh * p.va2_inh, correlation(ha2, va2));
+    }
+    if (book.count_of(e.run.stop_kind) >= e.run.stop_encounters) {
+      ++step;
+      break;
+    }
+  }
+  book.finish();
+  r.steps = step;
+  if (r.status == "ok" && book.count_of(e.run.stop_kind) < e.run.stop_encounters)
+    r.status = "failed", r.reason = fmt::format("step cap {} reached", e.run.max_steps);
+  weights += weight_row(r.index, step, explored, model.probe());
+  r.encounters = book.encounters();
+}
+
+
+// [S] protocol: before (learning off) until `measure_encounters` of each kind, a learning phase
+// of `learning_encounters`, then after (learning on) until `measure_encounters` of each kind.
+void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
+  const std::uint64_t world_seed =
+      e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
+  world::World w(e.world, e.objects, world_seed);
+  write_layout(w, r);
+  smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
+  EncounterBook book(e.run, w, {"grasped", "grasped", "left"});
+  std::string& trajectory = r.tables["trajectory.csv"];
+  std::string& phases = r.tables["phases.csv"];
+  std::string& smm_rows = r.tables["smm.csv"];
+  const std::size_t kinds = e.objects.size();
+  const char* phase_names[] = {"before", "learning", "after"};
+  int phase = 0;
+  std::vector<int> measured(kinds, 0);
+  int learned = 0;
+  std::vector<float> snapshot;  // SMM activation at the last circling step of the encounter
+  snapshot.reserve(1024);
+  int direction = 0;
+  model.set_learning(false);
+  long step = 0;
+  for (; step < e.run.max_steps && phase < 3; ++step) {
+    if (stop.load(std::memory_order_relaxed)) throw std::runtime_error("interrupted");
+    w.step(model.step(w.observation()));
+    steps_done.fetch_add(1, std::memory_order_relaxed);
+    const auto& p = model.probe();
+    if (!std::isfinite(p.q) || !std::isfinite(p.value)) {
+      r.status = "failed", r.reason = fmt::format("NaN in the model at step {}", step + 1);
+      break;
+    }
+    const std::size_t before = book.encounters().size();
+    if (book.update() >= 0 && p.circling) {
+      book.count_circling();
+      snapshot.assign(p.activation, p.activation + p.units);
+      direction = p.direction;
+    }
+    if (w.held_object() >= 0 && w.held_object_lifted()) {
+      w.take_held_object();  // [S] Fig 4: pegs removed from the gripper once grasped
+      book.collected();
+    }
+    if ((step + 1) % e.run.trajectory_every == 0) trajectory_row(w, r.index, step + 1, trajectory);
+    if (book.encounters().size() == before) continue;
+    // an encounter ended: label it with the phase and move through the protocol
+    const auto& x = book.encounters().back();
+    const std::size_t kind = static_cast<std::size_t>(w.objects()[x.object].kind);
+    phases += fmt::format("{},{},{},{}\n", r.index, x.index, phase_names[phase], x.steps_around);
+    if (phase != 1 && measured[kind] < e.run.measure_encounters && !snapshot.empty()) {
+      smm_rows += fmt::format("{},{},{},{},{}", r.index, phase_names[phase], x.index, x.kind, direction);
+      for (float a : snapshot) smm_rows += fmt::format(",{:.4g}", a);
+      smm_rows += "\n";
+    }
+    snapshot.clear();
+    if (phase == 1) {
+      if (++learned >= e.run.learning_encounters) phase = 2, std::fill(measured.begin(), measured.end(), 0);
+      continue;
+    }
+    ++measured[kind];
+    bool done = true;
+    for (int m : measured) done = done && m >= e.run.measure_encounters;
+    if (done) {
+      ++phase;
+      model.set_learning(true);
+      if (phase == 1 && e.run.learning_encounters == 0) phase = 2;
+      std::fill(measured.begin(), measured.end(), 0);
+    }
+  }
+  book.finish();
+  r.steps = step;
+  if (r.status == "ok" && phase < 3)
+    r.status = "failed", r.reason = fmt::format("step cap {} reached in the {} phase", e.run.max_steps,
+                                                phase_names[std::min(phase, 2)]);
+  r.encounters = book.encounters();  // phases are labelled from phases.csv, as on resume
+}
+
+}  // namespace
+
+void label_phases(TrialResult& r) {
+  const auto it = r.tables.find("phases.csv");
+  if (it == r.tables.end()) return;
+  for (const auto& f : output::parse_csv(it->second)) {
+    if (f.size() < 4) continue;
+    const auto i = static_cast<std::size_t>(std::stoul(f[1])) - 1;
+    if (i >= r.encounters.size()) continue;
+    r.encounters[i].phase = f[2];
+    r.encounters[i].steps_around = std::stol(f[3]);
+  }
+}
+
+std::vector<TableSpec> trial_tables(const Experiment& e) {
+  std::vector<TableSpec> t = {{"encounters.csv", "trial,seed,encounter,kind_index,step,object,kind,outcome"},
+                              {"objects.csv", "trial,object,kind,x,y"},
+                              {"trajectory.csv", "trial,step,x,y,heading,arm,gripper"}};
+  if (e.run.model == "reentrant") {
+    t.push_back({"sync.csv", "trial,step,v1h1,v9h9,corr_v1h1_v9h9,ha2va2_inh,corr_ha2va2_inh"});
+    t.push_back({"weights.csv",
+                 "trial,step,explored,V1H1,V9H9,V1H9,V9H1,H1V1,H9V9,H1V9,H9V1,V1_VA2inh,V9_VA2exc,H1_HA2inh,H9_HA2exc"});
+  } else {
+    t.push_back({"phases.csv", "trial,encounter,phase,steps_around"});
+    std::string units;
+    const int n = smm::SmmModel(e.smm, 0).probe().units;
+    for (int u = 0; u < n; ++u) units += fmt::format(",u{}", u);
+    t.push_back({"smm.csv", "trial,phase,encounter,kind,direction" + units});
+  }
+  return t;
+}
+
+TrialResult run_trial(const Experiment& e, std::int64_t index, const std::atomic<bool>& stop,
+                      std::atomic<long>& steps_done) {
+  TrialResult r;
+  r.index = index;
+  r.seed = trial_seed(static_cast<std::uint64_t>(e.run.seed), static_cast<std::uint64_t>(index));
+  for (const auto& t : trial_tables(e)) r.tables[t.file];
+  try {
+    if (e.run.model == "reentrant")
+      run_reentrant(e, r, stop, steps_done);
+    else
+      run_smm(e, r, stop, steps_done);
+  } catch (const std::exception& ex) {
+    if (stop.load()) throw;  // interrupted: the trial is unfinished, not failed
+    r.status = "failed";
+    r.reason = ex.what();
+  }
+  std::string& enc = r.tables["encounters.csv"];
+  for (const auto& x : r.encounters)
+    enc += fmt::format("{},{},{},{},{},{},{},{}\n", r.index, r.seed, x.index, x.kind_index, x.step, x.object, x.kind,
+                       x.outcome);
+  label_phases(r);
+  return r;
+}
+
+}  // namespace categorize::experiment

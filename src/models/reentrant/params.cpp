@@ -1,0 +1,137 @@
+// src/models/reentrant/params.cpp: the [H] model parameter table (keys, defaults, units, reasons).
+#include "models/reentrant/params.h"
+
+namespace categorize::reentrant {
+
+const ParamTable<ReentrantParams>& reentrant_param_table() {
+  static const ParamTable<ReentrantParams> table = [] {
+    ParamTable<ReentrantParams> t;
+    using P = ReentrantParams;
+    t.real("model.alpha", &P::alpha, 0.15, Bounds::open(0, 1), "1",
+           "[H] Eq. 2 attack. alpha = 1 - beta so the fixed point alpha I/(1-beta) equals the input I (activities stay in 0..1).");
+    t.real("model.beta", &P::beta, 0.85, Bounds::open(0, 1), "1",
+           "[H] Eq. 2 decay; time constant -step/ln(beta) = 0.62 s: smooths sensor noise, bridges the ~1 s between foveating an object and feeling it.");
+    t.real("model.eta", &P::eta, 0.03, Bounds::at_least(0), "1/step",
+           "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift; with value 0.5 and area activity ~0.9 the logistic growth of the feature->attention weights from w0 crosses the loop-breaking level (mean weight ~0.033) after ~50 value-on steps, i.e. about 6 plain explorations. 0 disables learning.");
+    t.real("model.epsilon", &P::epsilon, 0.6, Bounds::at_least(0), "1/step",
+           "[H] Eq. 3 decay; eta/epsilon = 0.05 puts the weight fixed point eta a_j/epsilon where ~10 active units of an area drive a target unit to ~0.5.");
+    t.boolean("model.reentry", &P::reentry, true,
+              "Reentrant connections between the visual and haptic feature maps (the classification couple); false: the maps are uncoupled.");
+    t.boolean("model.value_gating", &P::value_gating, true,
+              "true: learning gated by the value signal v(t) ([H] Eq. 3); false: v = 1, learn always.");
+    t.real("model.noise", &P::noise, 0.01, Bounds::at_least(0), "activity",
+           "sd of Gaussian noise added to every feature-map input each step (unit activity noise).");
+    t.real("model.step", &P::step, 0.1, Bounds::above(0), "s",
+           "Control step; used only by the wander process.");
+    t.real("model.w0_reentry", &P::w0_reentry, 0.005, Bounds::at_least(0), "1",
+           "Initial reentrant weight: small, so V and H are nearly uncoupled before learning.");
+    t.real("model.w0_attention", &P::w0_attention, 0.005, Bounds::at_least(0), "1",
+           "Initial feature -> attention weight: small, so VA2/HA2 barely modulate before learning; Eq. 3 growth is proportional to it.");
+    t.real("model.feature_sigma", &P::feature_sigma, 0.06, Bounds::above(0), "coded value",
+           "Feature-map tuning width; value 0 is centred on area 1, value 1 on area 9 (0.125 per area), so V1/H1 and V9/H9 do not overlap.");
+    t.real("model.skin_sigma", &P::skin_sigma, 0.12, Bounds::above(0), "IR fraction",
+           "Tuning width of the 10 skin units per IR sensor (preferred 0.1 .. 1.0).");
+    t.real("model.skin_threshold", &P::skin_threshold, 0.03, Bounds::closed(0, 1), "IR fraction",
+           "IR reading (fraction of 1023) below which the skin is silent: ignores IR noise and far reflections.");
+    t.integer("model.lateral_exc_radius", &P::lateral_exc_radius, 3, Bounds::at_least(0), "units",
+              "Local excitation radius in the feature maps ([H] 3.2).");
+    t.real("model.lateral_exc", &P::lateral_exc, 0.04, Bounds::at_least(0), "1",
+           "Local excitatory weight; 6 neighbours x 0.04 keeps the loop gain well below 1.");
+    t.integer("model.lateral_inh_radius", &P::lateral_inh_radius, 99, Bounds::at_least(0), "units",
+              "Lateral inhibition reaches units up to this distance ([H] 3.2); 99 = the whole map, so only the sensory-driven centre of activity survives and Eq. 3 cannot recruit far units (its fixed point eta a_j/epsilon does not depend on a_i).");
+    t.real("model.lateral_inh", &P::lateral_inh, 0.02, Bounds::at_least(0), "1",
+           "Lateral inhibitory weight (magnitude).");
+    t.real("model.object_level", &P::object_level, 0.3, Bounds::open(0, 1), "brightness",
+           "Fovea pixels whose 3x3 neighbourhood is brighter than this (77 raw) are object surface; the texture is the Sobel edge energy over them only, so a plain peg's outline against the floor is not texture. World: floor 55, walls <= 90, dark stripes >= 100, white 235.");
+    t.real("model.fovea_min_pixels", &P::fovea_min_pixels, 40, Bounds::above(0), "px",
+           "Number of object-surface pixels in the 20x20 fovea for the visual feature map to get its full input (fewer: proportionally less).");
+    t.real("model.texture_floor", &P::texture_floor, 0.04, Bounds::at_least(0), "edge energy",
+           "Interior edge energy coded as texture 0. Measured in the world: plain pegs 0.02..0.03 at 5..16 cm.");
+    t.real("model.texture_ref", &P::texture_ref, 0.2, Bounds::above(0), "edge energy",
+           "Interior edge energy coded as full texture (1). Measured: striped pegs 0.19 (held, 5 cm) .. 0.54 (12 cm).");
+    t.real("model.bright_threshold", &P::bright_threshold, 0.09, Bounds::at_least(0), "brightness",
+           "Centre-minus-surround brightness below which a periphery cell is not a bright spot; in the world's images grey walls reach < 0.08, a white or striped peg within 40 cm > 0.1.");
+    t.integer("model.bright_surround", &P::bright_surround, 2, Bounds::at_least(1), "cells",
+              "Surround radius of the bright-spot operator (5x5 periphery cells = 40x40 px).");
+    t.real("model.bright_ref", &P::bright_ref, 0.25, Bounds::above(0), "brightness",
+           "Bright-spot drive coded as full VA1 input (clipped at 1).");
+    t.real("model.eye_threshold", &P::eye_threshold, 0.05, Bounds::at_least(0), "1",
+           "|VA1| peak below which nothing is attended: the eye returns to the image centre.");
+    t.integer("model.eye_window", &P::eye_window, 8, Bounds::at_least(1), "px",
+              "Half size of the window where the saccade target is refined to the brightness centroid.");
+    t.integer("model.focus_radius", &P::focus_radius, 2, Bounds::at_least(0), "cells",
+              "VA1 cells within this radius of the attended peak drive the wheel motor map (focus of attention).");
+    t.real("model.attention_persistence", &P::attention_persistence, 1.0, Bounds::at_least(0), "1",
+           "When the eye picks the strongest |VA1| cell, cells in the previous focus count (1 + this) times: attention stays on one object rather than hopping between spots of similar strength (which makes the body oscillate).");
+    t.real("model.va1_gain", &P::va1_gain, 1.0, Bounds::above(0), "1",
+           "Tonic gain of VA1 on its sensory drive.");
+    t.real("model.va2_inh_gain", &P::va2_inh_gain, 3.0, Bounds::at_least(0), "1",
+           "Prewired VA2 inhibitory -> VA1 total weight: mean inhibitory activity above 1/3 turns VA1 negative (loop broken, robot turns away).");
+    t.real("model.va2_exc_gain", &P::va2_exc_gain, 1.5, Bounds::at_least(0), "1",
+           "Prewired VA2 excitatory -> VA1 total weight (enhances the loop).");
+    t.real("model.ha1_gain", &P::ha1_gain, 1.0, Bounds::above(0), "1",
+           "Tonic gain of HA1 on its sensory drive.");
+    t.real("model.ha2_inh_gain", &P::ha2_inh_gain, 3.0, Bounds::at_least(0), "1",
+           "Prewired HA2 inhibitory -> HA1 total weight.");
+    t.real("model.ha2_exc_gain", &P::ha2_exc_gain, 1.5, Bounds::at_least(0), "1",
+           "Prewired HA2 excitatory -> HA1 total weight.");
+    t.real("model.v_explore", &P::v_explore, 0.04, Bounds::at_least(0), "m/s",
+           "Default forward drive with nothing attended.");
+    t.real("model.v_approach", &P::v_approach, 0.05, Bounds::at_least(0), "m/s",
+           "Approach speed toward an attended spot straight ahead at the horizon (far).");
+    t.real("model.v_creep", &P::v_creep, 0.01, Bounds::at_least(0), "m/s",
+           "Approach speed when the attended spot is at the bottom of the image (object a few cm ahead): 1 mm per step, so the skin (4 cm range) can stop the robot with the object in the gripper's reach.");
+    t.real("model.near_rows", &P::near_rows, 50, Bounds::above(0), "px",
+           "The approach speed falls linearly from v_creep + v_approach at the horizon (image row 60, level camera) to v_creep this many rows below it: a bright spot high in the image is far, low is near ([H] 3.2: location of activity -> translation).");
+    t.real("model.v_back", &P::v_back, 0.04, Bounds::at_least(0), "m/s",
+           "Back-off speed when the haptic loop is inhibited at the front.");
+    t.real("model.v_max", &P::v_max, 0.1, Bounds::above(0), "m/s",
+           "Wheel speed limit.");
+    t.real("model.k_rot_visual", &P::k_rot_visual, 2.5, Bounds::at_least(0), "rad/s",
+           "Rotation rate per unit of lateral wheel-map activity from VA1.");
+    t.real("model.k_rot_haptic", &P::k_rot_haptic, 2.0, Bounds::at_least(0), "rad/s",
+           "Rotation rate per unit of lateral wheel-map activity from HA1 (bring the object to the front).");
+    t.real("model.brake_gain", &P::brake_gain, 1.1, Bounds::at_least(0), "1",
+           "Forward drive is multiplied by 1 - brake_gain * (front skin pressure) - barrier, clipped at 0: the robot stops when the two centre sensors read ~600 each (object centre ~40 mm from the body centre), inside the window 36..46 mm where the lowered gripper's barrier sees a 1.5 cm peg (measured in the world at 01:00 UTC, grip centre 38 mm; recalibrate if the body geometry changes).");
+    t.real("model.wheel_base", &P::wheel_base, 0.053, Bounds::above(0), "m",
+           "Distance between the wheels (Khepera).");
+    t.real("model.wander_sd", &P::wander_sd, 0.6, Bounds::at_least(0), "rad/s",
+           "Stationary sd of the Ornstein-Uhlenbeck wander bias on rotation (exploration; breaks symmetric wall contacts).");
+    t.real("model.wander_tau", &P::wander_tau, 2.0, Bounds::above(0), "s",
+           "Correlation time of the wander bias.");
+    t.real("model.arm_up", &P::arm_up, 130, Bounds::closed(0, 255), "raw 0..255",
+           "Arm target when HA1 gives no lowering drive (carrying / travelling position).");
+    t.real("model.arm_down", &P::arm_down, 255, Bounds::closed(0, 255), "raw 0..255",
+           "Arm target at full lowering drive (bottom forward, over the object).");
+    t.real("model.arm_feedback_onset", &P::arm_feedback_onset, 0.5, Bounds::open(0, 1), "1",
+           "Arm proprioceptors tuned to a lowering above this excite HA1 ([H] 3.3 positive feedback): no drive at rest, a latch once contact has brought the arm half down (it then commits to the full lowering), the wheels hold still and the gripper (driven by this group) closes as the arm comes down.");
+    t.real("model.arm_gain", &P::arm_gain, 1.1, Bounds::at_least(0), "1",
+           "Arm motor map drive per unit of HA1 front + arm-group activity: full lowering at the same front contact where the wheels stop (1/1.1 ~ 0.9), so the arm comes down as the robot arrives.");
+    t.real("model.lift_gain", &P::lift_gain, 1.0, Bounds::at_least(0), "1",
+           "How strongly holding (barrier and closed gripper) cancels the lowering drive: the arm lifts the grasped object.");
+    t.real("model.felt_level", &P::felt_level, 0.8, Bounds::open(0, 1), "activity",
+           "The lift drive scales with the haptic feature map's peak activity up to this level: the arm lifts a held object once the map has responded to it (~1 s of exploration at beta 0.85), so every exploration gives learning a comparable value-on time.");
+    t.real("model.grip_gain", &P::grip_gain, 1.0, Bounds::at_least(0), "1",
+           "Gripper motor map drive per unit of HA1 arm-group + gripper-group activity.");
+    t.real("model.grip_hold_level", &P::grip_hold_level, 0.65, Bounds::open(0, 1), "gripper fraction",
+           "Gripper reading (fraction of 255) at which, with the barrier on, the object counts as held and the arm starts to lift; the world's fingers stop at 176 (0.69) on a 1.5 cm peg, so the lift waits for a complete grasp.");
+    t.real("model.value_hold_gain", &P::value_hold_gain, 1.0, Bounds::at_least(0), "1",
+           "Value units 0..9: gain on holding (barrier x gripper proprioception).");
+    t.real("model.value_cond_gain", &P::value_cond_gain, 1.0, Bounds::at_least(0), "1",
+           "Value units 10..19: gain on conductivity between the fingers.");
+    t.real("model.frustration_beta", &P::frustration_beta, 0.98, Bounds::open(0, 1), "1",
+           "Decay of the empty-grasp integrator (time constant 5 s): once triggered, the inhibition outlasts the lift by ~1 s, long enough to back out of IR range.");
+    t.real("model.frustration_alpha", &P::frustration_alpha, 0.02, Bounds::open(0, 1), "1",
+           "Attack of the empty-grasp integrator; input = min(1, summed pressure of the six front skin sites + arm lowering) x (1 - barrier): sustained contact (a wall) with nothing entering the gripper.");
+    t.real("model.frustration_threshold", &P::frustration_threshold, 0.4, Bounds::at_least(0), "1",
+           "Empty-grasp level above which it inhibits HA1 (about 2.5 s of firm contact or lowered arm with nothing between the fingers).");
+    t.real("model.frustration_gain", &P::frustration_gain, 8.0, Bounds::at_least(0), "1",
+           "Inhibition per unit of empty-grasp level above threshold: subtracted from the HA1 gain (inverts it: gripper opens, arm lifts, the robot backs off and turns away from the contact) and multiplied into VA1 as 1 - level (silences vision without inverting it).");
+    return t;
+  }();
+  return table;
+}
+
+ReentrantParams default_reentrant_params() { return reentrant_param_table().defaults(); }
+
+}  // namespace categorize::reentrant

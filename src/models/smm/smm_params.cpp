@@ -1,0 +1,212 @@
+// src/models/smm/smm_params.cpp: the [S] parameter table (defaults and the reason for each).
+#include "models/smm/smm_params.h"
+
+#include <fmt/format.h>
+
+namespace categorize::smm {
+
+namespace {
+
+ParamTable<SmmParams> build() {
+  using P = SmmParams;
+  ParamTable<P> t;
+  t.real("model.control_period", &P::control_period, 0.1, Bounds::above(0), "s",
+         "one control step; the project's harness calls step() every 0.1 s (the paper counts 'steps')");
+
+  // move forward
+  t.real("model.forward_speed", &P::forward_speed, 0.04, Bounds::closed(0, 0.5), "m/s",
+         "default speed of move forward; a typical Khepera cruising speed (paper silent): the arena's "
+         "1 m is crossed in 25 s");
+
+  // avoid obstacle
+  t.real("model.avoid_gain", &P::avoid_gain, 0.06, Bounds::at_least(0), "m/s",
+         "turn away from the side with more proximity: at a full-scale difference the wheels differ "
+         "by 2x this, enough to turn on the spot at forward_speed");
+  t.real("model.avoid_brake", &P::avoid_brake, 0.04, Bounds::at_least(0), "m/s",
+         "both wheels slow down with frontal proximity; = forward_speed so a full-scale head-on "
+         "reading stops the forward drive");
+  t.real("model.avoid_head_on_gain", &P::avoid_head_on_gain, 0.04, Bounds::at_least(0), "m/s",
+         "turn when an obstacle is straight ahead (left/right balanced): 'it will first turn'");
+  t.real("model.avoid_lateral_weight", &P::avoid_lateral_weight, 0.3, Bounds::closed(0, 1), "1",
+         "lateral sensors 0/5 push away weakly, so that with turn towards object the robot keeps a "
+         "distance while moving along (the coordination the paper describes)");
+  t.real("model.avoid_diagonal_weight", &P::avoid_diagonal_weight, 0.7, Bounds::closed(0, 1), "1",
+         "diagonal sensors 1/4 push away more strongly than the lateral ones; front 2/3 weigh 1");
+  t.real("model.avoid_tie_bias", &P::avoid_tie_bias, 0.2, Bounds::closed(-1, 1), "1",
+         "head-on with a perfectly balanced reading the robot turns left (+); any imbalance larger "
+         "than avoid_tie_width decides instead");
+  t.real("model.avoid_tie_width", &P::avoid_tie_width, 0.05, Bounds::above(0), "1",
+         "proximity difference (fraction of 1023) over which the head-on turn direction changes "
+         "smoothly (tanh)");
+
+  // turn towards object
+  t.real("model.turn_gain", &P::turn_gain, 0.12, Bounds::at_least(0), "m/s",
+         "turn towards the side of a lateral contact in proportion to (setpoint - reading); at a lost "
+         "contact this turns with about 0.036 m/s per wheel, the curvature of circling a 1.5-3 cm peg");
+  t.real("model.turn_setpoint", &P::turn_setpoint, 0.3, Bounds::open(0, 1), "fraction of 1023",
+         "the lateral reading the process tries to maintain ('tries to maintain this condition')");
+  t.real("model.turn_on_threshold", &P::turn_on_threshold, 0.04, Bounds::open(0, 1), "fraction of 1023",
+         "a lateral sensor counts as 'on' above about 40 raw (above the noise floor)");
+  t.real("model.turn_on_width", &P::turn_on_width, 0.01, Bounds::above(0), "fraction of 1023",
+         "half width of the soft 'on' ramp (smoothstep, exactly 0 below threshold - width)");
+  t.real("model.turn_memory", &P::turn_memory, 0.92, Bounds::closed(0, 1), "1/step",
+         "retention of the contact trace: ~1.2 s, so the robot keeps turning towards a contact it just "
+         "lost (that is what makes it circle a peg instead of passing it)");
+  t.real("model.turn_slowdown", &P::turn_slowdown, 0.0, Bounds::at_least(0), "m/s",
+         "turn towards object also slows both wheels by this times the contact trace (0 = off)");
+  t.real("model.turn_reference", &P::turn_reference, 0.02, Bounds::above(0), "m/s",
+         "persistent turn output counted as turn-towards activity 1 for the bias to Q; circling a peg "
+         "needs ~0.02-0.03 m/s per wheel for seconds");
+  t.real("model.turn_persistence_tau", &P::turn_persistence_tau, 1.0, Bounds::above(0), "s",
+         "the activity that feeds Q is the turn output low-passed with this time constant (signed): "
+         "circling turns one way for seconds, moving along a wall corrects both ways and cancels, so "
+         "walls add little to Q");
+  // grasp
+  t.real("model.q_threshold", &P::q_threshold, 1.0, Bounds::above(0), "1",
+         "Q level of the grasp (unit by choice; everything feeding Q is scaled to it)");
+  t.real("model.q_width", &P::q_width, 0.05, Bounds::above(0), "1",
+         "softness of the threshold: g = logistic((Q - q_threshold) / q_width); the robot slows as Q "
+         "nears threshold and the grasp movement starts where g passes 1/2");
+  t.real("model.q_tau", &P::q_tau, 3.0, Bounds::above(0), "s",
+         "leak of Q: only sustained circling reaches the threshold (Q saturates at bias_rate q_tau u), "
+         "an interrupted circle is forgotten in a few s");
+  t.real("model.bias_rate", &P::bias_rate, 0.45, Bounds::at_least(0), "1/s",
+         "designer's bias: at full turn-towards activity Q reaches threshold after ~4 s = 40 steps of "
+         "circling (Table 1 'before': ~40 steps): 0.45 q_tau (1 - exp(-4/q_tau)) = 1");
+  t.real("model.smm_q_gain", &P::smm_q_gain, 2.0, Bounds::at_least(0), "1/s",
+         "gain of the SMM onto Q (c sum_j w_j a_j / sum_j a_j, a weighted mean weight <= eta/epsilon): a "
+         "fully formed association (mean weight ~0.5) adds ~1/s, about twice the designer's bias");
+  t.real("model.leave_q_inhibition", &P::leave_q_inhibition, 1.0, Bounds::at_least(0), "1/s",
+         "the avoid drive L drains Q: avoiding and grasping are opposite uses of the same encounter");
+  t.real("model.grasp_brake", &P::grasp_brake, 0.5, Bounds::closed(0, 1), "1",
+         "fraction of locomotion the grasp process inhibits as g rises, before the movement starts");
+  t.real("model.arm_up", &P::arm_up, 128, Bounds::closed(0, 255), "raw 0..255",
+         "arm raised (travel and carry); mid-scale of 0 (bottom back) .. 255 (bottom forward)");
+  t.real("model.arm_down", &P::arm_down, 250, Bounds::closed(0, 255), "raw 0..255",
+         "arm lowered to the floor in front");
+  t.real("model.arm_tolerance", &P::arm_tolerance, 12, Bounds::above(0), "raw",
+         "arm counted at its target within this");
+  t.real("model.gripper_closed", &P::gripper_closed, 255, Bounds::closed(0, 255), "raw 0..255",
+         "gripper target while grasping (closes until the peg stops it)");
+  t.real("model.barrier_threshold", &P::barrier_threshold, 128, Bounds::closed(0, 255), "raw 0..255",
+         "optical barrier: something between the fingers");
+  t.real("model.orient_speed", &P::orient_speed, 0.03, Bounds::at_least(0), "m/s per unit",
+         "turn on the spot to centre the object (per unit front balance, or per rad of IR bearing)");
+  t.real("model.centre_min", &P::centre_min, 0.05, Bounds::open(0, 1), "fraction of 1023",
+         "both front sensors (2, 3) must read above this before the arm is lowered");
+  t.real("model.approach_min", &P::approach_min, 0.22, Bounds::open(0, 1), "fraction of 1023",
+         "approach window, far end: the barrier of the lowered gripper crosses ~22 mm ahead of the body "
+         "(world geometry), so a near surface at 7.5-22.5 mm puts both a 1.5 and a 3 cm peg across it; "
+         "with the world's IR law 1023 (1 - d/40 mm)^2 that is ~200..680 raw; window ~225..560 raw");
+  t.real("model.approach_max", &P::approach_max, 0.55, Bounds::open(0, 1), "fraction of 1023",
+         "approach window, near end (~10.5 mm): closer than this the robot backs off before lowering "
+         "and while creeping");
+  t.real("model.centre_tolerance", &P::centre_tolerance, 0.15, Bounds::open(0, 1), "1",
+         "centred when |x2 - x3| / (x2 + x3) is below this: a 3 cm peg leaves only ~6 mm to each "
+         "finger of the 42 mm opening, so the balance must be tight");
+  t.real("model.creep_speed", &P::creep_speed, 0.01, Bounds::at_least(0), "m/s",
+         "slow approach with the lowered gripper until the barrier sees the peg; also the speed of "
+         "backing off (too close before lowering, and while releasing)");
+  t.integer("model.orient_max_steps", &P::orient_max_steps, 30, Bounds::at_least(1), "steps",
+            "give up orienting after 3 s (object lost)");
+  t.integer("model.lower_max_steps", &P::lower_max_steps, 40, Bounds::at_least(1), "steps",
+            "the arm needs ~2 s to travel 120 raw; go on after 4 s in any case");
+  t.integer("model.creep_max_steps", &P::creep_max_steps, 30, Bounds::at_least(0), "steps",
+            "creep at most 3 cm (3 s at creep_speed)");
+  t.integer("model.close_steps", &P::close_steps, 10, Bounds::at_least(1), "steps",
+            "time given to the gripper to close");
+  t.integer("model.lift_steps", &P::lift_steps, 30, Bounds::at_least(1), "steps",
+            "time given to the arm to lift before the weight sensor decides");
+  t.integer("model.release_steps", &P::release_steps, 10, Bounds::at_least(1), "steps",
+            "time to open the gripper before moving on");
+  t.real("model.weight_threshold", &P::weight_threshold, 60, Bounds::closed(0, 255), "raw 0..255",
+         "value signal v = smoothstep ramp of the weight sensor centred here (exactly 0 below "
+         "threshold - width, so Eq. 4 is silent without a lift); a lifted 3 g peg reads ~150 in the world");
+  t.real("model.weight_width", &P::weight_width, 10, Bounds::above(0), "raw", "half width of the v ramp");
+  t.real("model.fail_value_gain", &P::fail_value_gain, 1.0, Bounds::closed(0, 1), "1",
+         "DEVIATION: value of a failed lift (peg in the fingers, arm lifting, weight low) for the "
+         "SMM -> avoid association; 0 gives the paper's single value system");
+
+  // avoid drive
+  t.real("model.leave_tau", &P::leave_tau, 2.0, Bounds::above(0), "s",
+         "leak of the avoid drive L: long enough to turn away and get clear of the peg");
+  t.real("model.leave_fail_drive", &P::leave_fail_drive, 5.0, Bounds::at_least(0), "1/s",
+         "a failed lift drives L up (about 1 in 0.2 s): the robot moves on after failing");
+  t.real("model.smm_leave_gain", &P::smm_leave_gain, 2.0, Bounds::at_least(0), "1/s",
+         "gain of the SMM onto the avoid drive L (same normalized form as for Q)");
+  t.real("model.assoc_competition", &P::assoc_competition, 1.0, Bounds::closed(0, 1), "1",
+         "DEVIATION (paper silent on how the two associations combine): Q gets k_Q (G - c A) and L gets "
+         "k_L max(0, A - c G), G / A the grasp / avoid associations of the current map activity; 1 = the "
+         "net association decides; 0 = independent pathways (one failed lift can then silence grasping "
+         "everywhere while the map does not separate the pegs)");
+  t.real("model.leave_turn_gain", &P::leave_turn_gain, 0.05, Bounds::at_least(0), "m/s",
+         "L turns away from the side of the contact, overriding turn towards object at L ~ 1");
+  t.real("model.leave_forward_gain", &P::leave_forward_gain, 0.0, Bounds::at_least(0), "m/s",
+         "extra forward speed while leaving (0: the turn alone suffices)");
+
+  // bring to nest
+  t.real("model.nest_gain", &P::nest_gain, 0.05, Bounds::at_least(0), "m/s",
+         "phototaxis: turn towards the brighter side, full-scale difference -> 0.05 m/s per wheel");
+  t.real("model.nest_base_activity", &P::nest_base_activity, 0.05, Bounds::closed(0, 1), "1",
+         "bring to nest always runs; with nothing lifted its influence is this small fraction");
+  t.real("model.nest_release_light", &P::nest_release_light, 0.9, Bounds::closed(0, 1), "fraction of 1023",
+         "the nest is reached when the brightest front ambient sensor exceeds this: put the peg down");
+
+  // SMM
+  t.integer("model.smm_rows", &P::smm_rows, 10, Bounds::at_least(1), "units", "SMM grid rows (paper silent; 10x10 as in Fig 5)");
+  t.integer("model.smm_cols", &P::smm_cols, 10, Bounds::at_least(1), "units", "SMM grid columns");
+  t.integer("model.smm_history", &P::smm_history, 10, Bounds::at_least(1), "steps",
+            "length of the angular velocity vector ([S]: 10-dimensional)");
+  t.real("model.smm_beta", &P::smm_beta, 0.8, Bounds::open(0, 1), "1",
+         "[S] Eq. 3 leak beta: time constant ~5 steps, longer than the IR-noise oscillation of the "
+         "moving-along path, shorter than an encounter");
+  t.real("model.smm_ir_scale", &P::smm_ir_scale, 256, Bounds::above(0), "raw per input unit",
+         "DEVIATION [S] 'raw signals': IR enters as ir/256. Eq. 3 has no width, so the input scale is "
+         "the tuning width: raw 0..1023 would make exp(-1/2 ||w-in||^2) zero for every unit; 256 puts a "
+         "quarter-scale reading difference at one unit of distance (sweep in docs/model-smm.md)");
+  t.real("model.smm_omega_scale", &P::smm_omega_scale, 0.1, Bounds::above(0), "m/s per input unit",
+         "DEVIATION: angular velocity (v_l - v_r) enters as omega/0.1 m/s; while moving along a peg the "
+         "speed difference swings by ~0.065 m/s (sd) from step to step, so this keeps the 10-element "
+         "history at ~2 units of noise");
+  t.real("model.som_rate", &P::som_rate, 0.1, Bounds::closed(0, 1), "1/step", "initial Kohonen learning rate");
+  t.real("model.som_rate_final", &P::som_rate_final, 0.01, Bounds::closed(0, 1), "1/step",
+         "final Kohonen rate: stays > 0 so the map can restructure (paper: new pegs -> new mapping)");
+  t.real("model.som_radius", &P::som_radius, 3.0, Bounds::above(0), "grid units", "initial neighbourhood sd");
+  t.real("model.som_radius_final", &P::som_radius_final, 0.7, Bounds::above(0), "grid units",
+         "final neighbourhood sd");
+  t.real("model.som_decay_steps", &P::som_decay_steps, 2000, Bounds::above(0), "learning steps",
+         "exponential time constant of rate and radius schedules (about 50 circled pegs)");
+  t.real("model.trace_rate", &P::trace_rate, 0.2, Bounds::closed(0, 1), "1/step",
+         "how fast the circling trace follows the SMM activation while circling (~0.5 s)");
+  t.boolean("model.smm_circling_trace", &P::circling_trace, true,
+            "DEVIATION [S] Eq. 4: use the SMM activation held from circling (true) instead of a_j(t) at "
+            "the moment of the value signal (false, literal); the grasp movement between the two takes "
+            "several seconds in which the map sees a stationary robot");
+
+  // Eq. 4
+  t.real("model.eta", &P::eta, 0.05, Bounds::closed(0, 1), "1/step", "[S] Eq. 4 learning rate");
+  t.real("model.epsilon", &P::epsilon, 0.02, Bounds::closed(0, 1), "1/step",
+         "[S] Eq. 4 decay (bidirectional active forgetting); eta/epsilon bounds the weights");
+  return t;
+}
+
+}  // namespace
+
+const ParamTable<SmmParams>& smm_param_table() {
+  static const ParamTable<SmmParams> table = build();
+  return table;
+}
+
+std::string validate(const SmmParams& p) {
+  std::string out;
+  auto add = [&out](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
+  for (const auto& spec : smm_param_table().specs())
+    if (auto problem = spec.check(smm_param_table().get(p, spec.key)); !problem.empty())
+      add(fmt::format("{} = {}: {}", spec.key, format_value(smm_param_table().get(p, spec.key)), problem));
+  if (p.som_radius_final > p.som_radius) add("model.som_radius_final must not exceed model.som_radius");
+  if (p.som_rate_final > p.som_rate) add("model.som_rate_final must not exceed model.som_rate");
+  if (p.arm_up == p.arm_down) add("model.arm_up and model.arm_down must differ");
+  return out;
+}
+
+}  // namespace categorize::smm

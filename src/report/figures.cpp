@@ -1,0 +1,239 @@
+// src/report/figures.cpp
+#include "report/figures.h"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "output/files.h"
+
+namespace categorize::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool have_gnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+std::string terminal(const std::string& format, int w, int h) {
+  return format == "svg" ? fmt::format("set terminal svg size {},{} font 'Sans,12' background '#ffffff'", w, h)
+                         : fmt::format("set terminal pngcairo size {},{} font 'Sans,11'", w, h);
+}
+
+// Runs one gnuplot script in `dir` (so data paths are relative to it); throws on failure.
+void gnuplot(const fs::path& dir, const std::string& name, const std::string& script) {
+  output::write_atomic(dir / (name + ".gp"), script);
+  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2> '{}.log'", dir.string(), name, name);
+  if (std::system(cmd.c_str()) != 0)
+    throw std::runtime_error(fmt::format("gnuplot failed on {}: see {}", (dir / (name + ".gp")).string(),
+                                         (dir / (name + ".log")).string()));
+  fs::remove(dir / (name + ".log"));
+}
+
+const char* kCommon =
+    "set datafile separator ','\n"
+    "set grid lc rgb '#dddddd'\n"
+    "set key top left box opaque\n";
+
+std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std::string& fmtx, long trial) {
+  std::vector<Figure> figs;
+  const std::string ext = fmtx == "svg" ? "svg" : "png";
+  const std::string plain = run.experiment.run.stop_kind;
+  gnuplot(dir, "fig7",
+          fmt::format("{}\nset output 'fig7.{}'\n{}"
+                      "set title 'Fig 7: cumulative explored and ignored {} objects (mean +- sd over {} trials)'\n"
+                      "set xlabel '{} objects encountered'\nset ylabel 'cumulative number of objects'\n"
+                      "plot '../cumulative.csv' skip 1 using 1:($2-$3):($2+$3) with filledcurves fc rgb '#a8c0ff' "
+                      "fs transparent solid 0.5 notitle, \\\n"
+                      "  '' skip 1 using 1:($4-$5):($4+$5) with filledcurves fc rgb '#ffb0a0' fs transparent solid 0.5 "
+                      "notitle, \\\n"
+                      "  '' skip 1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 lc rgb '#2040c0' title 'explored', \\\n"
+                      "  '' skip 1 using 1:4 with linespoints pt 5 ps 0.6 lw 2 lc rgb '#c03020' title 'ignored'\n",
+                      terminal(fmtx, 800, 500), ext, kCommon, plain, run.trial_ids().size(), plain));
+  figs.push_back({"fig7." + ext, "Fig 7: cumulative number of explored and ignored non-conductive objects"});
+  const std::string sel = fmt::format("($1=={}?", trial);
+  gnuplot(dir, "fig8",
+          fmt::format("{}\nset output 'fig8.{}'\n{}set multiplot layout 2,1 title 'Fig 8: synchronisation in the "
+                      "classification couple (trial {})'\n"
+                      "set ylabel 'synchronisation'\nset xlabel 'step (0.1 s)'\n"
+                      "plot '../sync.csv' skip 1 using 2:{}$3:1/0) with lines lw 1.5 lc rgb '#2040c0' title 'V1H1', "
+                      "'' skip 1 using 2:{}$4:1/0) with lines lw 1.5 lc rgb '#c03020' title 'V9H9'\n"
+                      "set ylabel 'correlation'\nset yrange [-1.05:1.05]\n"
+                      "plot '../sync.csv' skip 1 using 2:{}$5:1/0) with lines lw 1.5 lc rgb '#404040' title "
+                      "'corr(V1H1, V9H9), sliding window'\nunset multiplot\n",
+                      terminal(fmtx, 800, 700), ext, kCommon, trial, sel, sel, sel));
+  figs.push_back({"fig8." + ext, "Fig 8: synchronisation V1H1, V9H9 and their sliding correlation"});
+  gnuplot(dir, "fig9",
+          fmt::format("{}\nset output 'fig9.{}'\n{}set multiplot layout 2,1 title 'Fig 9: HA2 and VA2 inhibitory "
+                      "populations (trial {})'\n"
+                      "set ylabel 'synchronisation'\nset xlabel 'step (0.1 s)'\n"
+                      "plot '../sync.csv' skip 1 using 2:{}$6:1/0) with lines lw 1.5 lc rgb '#2040c0' title "
+                      "'HA2 inh x VA2 inh'\n"
+                      "set ylabel 'correlation'\nset yrange [-1.05:1.05]\n"
+                      "plot '../sync.csv' skip 1 using 2:{}$7:1/0) with lines lw 1.5 lc rgb '#404040' title "
+                      "'corr(HA2 inh, VA2 inh), sliding window'\nunset multiplot\n",
+                      terminal(fmtx, 800, 700), ext, kCommon, trial, sel, sel));
+  figs.push_back({"fig9." + ext, "Fig 9: synchronisation of the inhibitory populations of HA2 and VA2"});
+  auto lines = [&](std::initializer_list<std::pair<int, const char*>> cols) {
+    std::string s = "plot ";
+    bool first = true;
+    for (const auto& [c, name] : cols) {
+      s += fmt::format("{}'../weights.csv' skip 1 using 3:{}${}:1/0) with linespoints pt 7 ps 0.5 lw 1.5 title '{}'",
+                       first ? "" : ", ", sel, c, name);
+      first = false;
+    }
+    return s + "\n";
+  };
+  gnuplot(dir, "fig10",
+          fmt::format("{}\nset output 'fig10.{}'\n{}set multiplot layout 2,1 title 'Fig 10: reentrant weights "
+                      "(trial {})'\nset xlabel 'objects explored'\nset ylabel 'mean weight onto V'\n{}"
+                      "set ylabel 'mean weight onto H'\n{}unset multiplot\n",
+                      terminal(fmtx, 800, 700), ext, kCommon, trial,
+                      lines({{4, "V1H1"}, {5, "V9H9"}, {6, "V1H9"}, {7, "V9H1"}}),
+                      lines({{8, "H1V1"}, {9, "H9V9"}, {10, "H1V9"}, {11, "H9V1"}})));
+  figs.push_back({"fig10." + ext, "Fig 10: weights between the visual and haptic feature maps"});
+  gnuplot(dir, "fig11",
+          fmt::format("{}\nset output 'fig11.{}'\n{}set multiplot layout 2,1 title 'Fig 11: feature map -> "
+                      "attention map weights (trial {})'\nset xlabel 'objects explored'\nset ylabel 'mean weight'\n{}{}"
+                      "unset multiplot\n",
+                      terminal(fmtx, 800, 700), ext, kCommon, trial,
+                      lines({{14, "H1 -> HA2 inh"}, {15, "H9 -> HA2 exc"}}),
+                      lines({{12, "V1 -> VA2 inh"}, {13, "V9 -> VA2 exc"}})));
+  figs.push_back({"fig11." + ext, "Fig 11: weights from the feature maps onto the attention populations"});
+  return figs;
+}
+
+// Fig 6: top views of trial `trial` early and late, drawn on the arena with OpenCV.
+Figure fig6(const RunData& run, const fs::path& dir, long trial) {
+  const auto& e = run.experiment;
+  const int side = 420, margin = 20;
+  const double scale = (side - 2 * margin) / e.world.arena_size;
+  auto px = [&](double x, double y) {
+    return cv::Point(margin + static_cast<int>(x * scale), side - margin - static_cast<int>(y * scale));
+  };
+  // windows: the first 6 encounters, and 6 encounters after the robot met 10 of each kind
+  const auto& enc = run.table("encounters.csv");
+  std::vector<long> ends;
+  std::map<std::string, int> seen;
+  long ten_each = -1;
+  for (std::size_t i = 0; i < enc.rows.size(); ++i) {
+    if (enc.number(i, "trial") != trial) continue;
+    ends.push_back(static_cast<long>(enc.number(i, "step")));
+    ++seen[enc.rows[i][enc.column("kind")]];
+    bool all = seen.size() >= e.objects.size();
+    for (const auto& [k, n] : seen) all = all && n >= 10;
+    if (all && ten_each < 0) ten_each = static_cast<long>(ends.size());
+  }
+  const long last_step = ends.empty() ? 0 : ends.back();
+  const long before_end = ends.size() > 6 ? ends[5] : last_step / 2;
+  const long after_start = ten_each >= 0 && ten_each < static_cast<long>(ends.size()) ? ends[ten_each - 1] : last_step / 2;
+  const long after_end = ten_each >= 0 && ten_each + 6 < static_cast<long>(ends.size()) ? ends[ten_each + 5] : last_step;
+  cv::Mat canvas(side + 30, 2 * side, CV_8UC3, cv::Scalar(255, 255, 255));
+  const auto& objs = run.table("objects.csv");
+  const auto& traj = run.table("trajectory.csv");
+  for (int panel = 0; panel < 2; ++panel) {
+    cv::Mat p = canvas(cv::Rect(panel * side, 30, side, side));
+    cv::rectangle(p, px(0, e.world.arena_size), px(e.world.arena_size, 0), cv::Scalar(60, 60, 60), 3);
+    for (std::size_t i = 0; i < objs.rows.size(); ++i) {
+      if (objs.number(i, "trial") != trial) continue;
+      const std::string kind = objs.rows[i][objs.column("kind")];
+      double d = 0.015;
+      bool striped = false;
+      for (const auto& k : e.objects)
+        if (k.name == kind) d = k.diameter, striped = k.surface == "striped";
+      const auto c = px(objs.number(i, "x"), objs.number(i, "y"));
+      const int r = std::max(3, static_cast<int>(0.5 * d * scale));
+      cv::circle(p, c, r, striped ? cv::Scalar(120, 120, 120) : cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
+      cv::circle(p, c, r, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    }
+    const long from = panel == 0 ? 0 : after_start, to = panel == 0 ? before_end : after_end;
+    std::vector<cv::Point> path;
+    for (std::size_t i = 0; i < traj.rows.size(); ++i) {
+      if (traj.number(i, "trial") != trial) continue;
+      const double step = traj.number(i, "step");
+      if (step < from || step > to) continue;
+      path.push_back(px(traj.number(i, "x"), traj.number(i, "y")));
+      if (traj.number(i, "gripper") > 200) cv::circle(p, path.back(), 3, cv::Scalar(30, 30, 220), cv::FILLED);
+    }
+    if (path.size() > 1) cv::polylines(p, path, false, cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
+    if (!path.empty()) cv::circle(p, path.front(), 5, cv::Scalar(40, 160, 40), 2);
+    const std::string title = panel == 0 ? fmt::format("before learning: steps 0-{}", to)
+                                         : fmt::format("after 10 of each kind: steps {}-{}", from, to);
+    cv::putText(canvas, title, cv::Point(panel * side + 12, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+                cv::LINE_AA);
+  }
+  cv::putText(canvas, "grey: striped, white: plain; blue path, red: gripper closed, green: start",
+              cv::Point(12, side + 24), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  const fs::path file = dir / "fig6.png";
+  if (!cv::imwrite(file.string(), canvas)) throw std::runtime_error("cannot write " + file.string());
+  return {"fig6.png", fmt::format("Fig 6: trajectory of trial {} before and after learning", trial)};
+}
+
+// [S] Fig 5: mean SMM activation per group (phase x peg x circling direction) as maps.
+Figure fig5(const RunData& run, const fs::path& dir) {
+  const auto& smm = run.table("smm.csv");
+  const int first = smm.column("u0");
+  const int units = static_cast<int>(smm.header.size()) - first;
+  int side = 1;
+  while (side * side < units) ++side;
+  const char* phases[] = {"before", "after"};
+  const char* kinds[] = {"small", "large"};
+  const char* dirs[] = {"1", "-1"};
+  const int cell = 14, pad = 24, map_px = side * cell;
+  cv::Mat canvas(2 * (map_px + pad) + 40, 2 * 2 * (map_px + pad) + 40, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (int ph = 0; ph < 2; ++ph)
+    for (int k = 0; k < 2; ++k)
+      for (int d = 0; d < 2; ++d) {
+        std::vector<double> mean(units, 0.0);
+        int n = 0;
+        for (const auto& row : smm.rows) {
+          if (row[smm.column("phase")] != phases[ph] || row[smm.column("kind")] != kinds[k] ||
+              row[smm.column("direction")] != dirs[d])
+            continue;
+          for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]);
+          ++n;
+        }
+        double hi = 1e-12;
+        for (auto& m : mean) m = n ? m / n : 0, hi = std::max(hi, m);
+        cv::Mat gray(side, side, CV_8UC1, cv::Scalar(0));
+        for (int u = 0; u < units; ++u) gray.at<std::uint8_t>(u / side, u % side) = static_cast<std::uint8_t>(255 * mean[u] / hi);
+        cv::Mat big, colour;
+        cv::resize(gray, big, cv::Size(map_px, map_px), 0, 0, cv::INTER_NEAREST);
+        cv::applyColorMap(big, colour, cv::COLORMAP_VIRIDIS);
+        const int x = 20 + (ph * 2 + d) * (map_px + pad) + (ph ? 20 : 0), y = 40 + k * (map_px + pad);
+        colour.copyTo(canvas(cv::Rect(x, y, map_px, map_px)));
+        cv::putText(canvas, fmt::format("{} {} {} (n={})", kinds[k], d == 0 ? "left" : "right", "", n),
+                    cv::Point(x, y - 5), cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+      }
+  cv::putText(canvas, "before learning", cv::Point(20, 18), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  cv::putText(canvas, "after learning", cv::Point(40 + 2 * (map_px + pad), 18), cv::FONT_HERSHEY_SIMPLEX, 0.55,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  const fs::path file = dir / "fig5.png";
+  if (!cv::imwrite(file.string(), canvas)) throw std::runtime_error("cannot write " + file.string());
+  return {"fig5.png", "Fig 5: mean SMM activation for small / large pegs, circled left / right, before and after"};
+}
+
+}  // namespace
+
+std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const std::string& format, std::string& note) {
+  std::vector<Figure> figs;
+  const auto ids = run.trial_ids();
+  const long trial = ids.empty() ? 0 : static_cast<long>(ids.front());
+  figs.push_back(fig6(run, dir, trial));
+  if (run.experiment.run.model == "smm") {
+    figs.push_back(fig5(run, dir));
+    return figs;
+  }
+  if (!have_gnuplot()) {
+    note = "gnuplot was not found, so Figs 7-11 were not drawn (scripts/install-deps.sh installs gnuplot-nox).";
+    return figs;
+  }
+  for (auto& f : h_figures(run, dir, format, trial)) figs.push_back(f);
+  return figs;
+}
+
+}  // namespace categorize::report

@@ -1,0 +1,33 @@
+// src/report/run_data.h: a finished run folder read back: its configuration and CSV tables.
+// The report never re-runs trials; a folder from another machine or a merge reports the same.
+#pragma once
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiment/config.h"
+
+namespace categorize::report {
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const;  // index, or throws naming the column
+  double number(std::size_t row, const std::string& name) const;
+};
+
+struct RunData {
+  std::filesystem::path dir;
+  experiment::Experiment experiment;
+  std::string config_hash;  // from manifest.json
+  std::string version;
+  std::map<std::string, Table> tables;  // file name -> table
+  const Table& table(const std::string& file) const;
+  std::vector<std::int64_t> trial_ids() const;  // from trials.csv
+};
+
+// Reads the run folder; a missing file is BadInput naming it.
+RunData read_run(const std::filesystem::path& dir);
+
+}  // namespace categorize::report

@@ -1,0 +1,166 @@
+// The real binary: help, version, and every kind of bad input exits 2 with its one-line
+// message and leaves the output folder untouched.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = fmt::format("{} {} 2>&1", CATEGORIZE_BIN, args);
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("categorize-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "out");
+    std::ofstream(dir_ / "out" / "keep.txt") << "precious\n";
+    old_ = fs::current_path();
+    fs::current_path(dir_);
+  }
+  void TearDown() override {
+    fs::current_path(old_);
+    fs::remove_all(dir_);
+  }
+  // the output folder holds exactly what it held before
+  void expect_untouched() {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "out")) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"keep.txt"});
+    std::ifstream in(dir_ / "out" / "keep.txt");
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "precious");
+  }
+  void expect_bad(const std::string& toml, const std::string& message, const std::string& extra = "") {
+    std::ofstream("x.toml") << toml;
+    const auto r = run("run x.toml --out out " + extra);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.out, message + "\n");
+    expect_untouched();
+  }
+  fs::path dir_, old_;
+};
+
+}  // namespace
+
+TEST_F(Cli, HelpListsTheSubcommands) {
+  const auto r = run("--help");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("run"), std::string::npos);
+  EXPECT_NE(r.out.find("validate"), std::string::npos);
+  EXPECT_NE(r.out.find("snapshot"), std::string::npos);
+  EXPECT_NE(r.out.find("tune"), std::string::npos);
+  EXPECT_NE(r.out.find("merge"), std::string::npos);
+  EXPECT_NE(r.out.find("report"), std::string::npos);
+  EXPECT_EQ(run("run --help").code, 0);
+  EXPECT_EQ(run("validate --help").code, 0);
+}
+
+TEST_F(Cli, VersionNamesTheRevision) {
+  const auto r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.rfind("categorize 0.1.0 (", 0), 0u) << r.out;
+}
+
+TEST_F(Cli, NoSubcommandIsBadInput) { EXPECT_EQ(run("").code, 2); }
+
+TEST_F(Cli, BadOptionIsBadInput) {
+  const auto r = run("run --trials 0 --out out");
+  EXPECT_EQ(r.code, 2) << r.out;
+  expect_untouched();
+}
+
+TEST_F(Cli, SyntaxError) {
+  std::ofstream("x.toml") << "[experiment\n";
+  const auto r = run("run x.toml --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out.rfind("x.toml:1:", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(": syntax: "), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  expect_untouched();
+}
+
+TEST_F(Cli, UnknownKey) {
+  expect_bad("[model]\nbta = 0.6\n", "x.toml:2:1: model.bta: unknown key (did you mean model.beta?)");
+}
+
+TEST_F(Cli, NotAnInteger) {
+  expect_bad("[experiment]\ntrials = 4.5\n",
+             "x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])");
+}
+
+TEST_F(Cli, AWordForANumber) {
+  expect_bad("[experiment]\ntrials = \"ten\"\n",
+             "x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])");
+}
+
+TEST_F(Cli, OutOfRange) {
+  expect_bad("[model]\nbeta = 1.3\n", "x.toml:2:1: model.beta: 1.3 is out of range (allowed: a number (0, 1))");
+}
+
+TEST_F(Cli, AllProblemsOfAFileTogether) {
+  expect_bad("[model]\nbeta = 1.3\nalpha = 0\n",
+             "x.toml:2:1: model.beta: 1.3 is out of range (allowed: a number (0, 1))\n"
+             "x.toml:3:1: model.alpha: 0 is out of range (allowed: a number (0, 1))");
+}
+
+TEST_F(Cli, MissingInclude) {
+  expect_bad("include = [\"nope.toml\"]\n",
+             "x.toml:1:12: include: cannot read \"nope.toml\" (No such file or directory)");
+}
+
+TEST_F(Cli, CircularInclude) {
+  std::ofstream("y.toml") << "include = \"x.toml\"\n";
+  expect_bad("include = \"y.toml\"\n", "y.toml:1:11: include: circular include of \"x.toml\"");
+}
+
+TEST_F(Cli, UnreadableFile) {
+  const auto r = run("run missing.toml --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "missing.toml: cannot read the file (No such file or directory)\n");
+  expect_untouched();
+}
+
+TEST_F(Cli, BadSet) {
+  expect_bad("", "--set #1: model.beta: 1.3 is out of range (allowed: a number (0, 1))", "--set model.beta=1.3");
+}
+
+TEST_F(Cli, ValidatePrintsTheResolvedConfiguration) {
+  std::ofstream("x.toml") << "[model]\nbeta = 0.6\n";
+  const auto r = run("validate x.toml");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\n[model]\n"), std::string::npos);
+  EXPECT_NE(r.out.find("\nbeta = 0.6  #"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("units"), std::string::npos);
+  EXPECT_EQ(run("validate x.toml --set model.beta=3").code, 2);
+}
+
+TEST_F(Cli, ValidateOfTheShippedExperiments) {
+  for (const char* name : {"default", "conductive-objects", "graspable-pegs"}) {
+    const auto r = run(fmt::format("validate {}/experiments/{}.toml", SOURCE_DIR, name));
+    EXPECT_EQ(r.code, 0) << name << ": " << r.out;
+  }
+}

@@ -1,0 +1,190 @@
+// Experiment files: every kind of bad input gives its exact one-line message.
+#include "experiment/config.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace categorize::experiment;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes files into a fresh temporary folder; paths in messages are relative to it.
+class Files : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("categorize-config-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    old_ = fs::current_path();
+    fs::current_path(dir_);
+  }
+  void TearDown() override {
+    fs::current_path(old_);
+    fs::remove_all(dir_);
+  }
+  static void write(const std::string& name, const std::string& text) {
+    fs::create_directories(fs::path(name).parent_path().empty() ? "." : fs::path(name).parent_path());
+    std::ofstream(name) << text;
+  }
+  // The problems of loading `name`, one formatted line each.
+  static std::vector<std::string> problems(const std::string& name, std::vector<std::string> sets = {}) {
+    try {
+      load_experiment(fs::path(name), sets);
+    } catch (const BadInput& e) {
+      std::vector<std::string> lines;
+      for (const auto& p : e.problems()) lines.push_back(p.format());
+      return lines;
+    }
+    return {};
+  }
+  fs::path dir_, old_;
+};
+
+using Lines = std::vector<std::string>;
+
+}  // namespace
+
+TEST_F(Files, AGoodFileLoads) {
+  write("x.toml", R"([experiment]
+trials = 3
+[model]
+beta = 0.6
+)");
+  const auto e = load_experiment(fs::path("x.toml"));
+  EXPECT_EQ(e.run.trials, 3);
+  EXPECT_EQ(e.reentrant.beta, 0.6);
+  EXPECT_EQ(e.run.name, "x");
+  EXPECT_EQ(e.run.output, "out/x");
+  ASSERT_EQ(e.objects.size(), 2u);
+  EXPECT_EQ(e.objects[0].name, "conductive");
+}
+
+TEST_F(Files, SyntaxError) {
+  write("x.toml", "[experiment]\ntrials = = 3\n");
+  const auto p = problems("x.toml");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("x.toml:2:", 0), 0u) << p[0];
+  EXPECT_NE(p[0].find(": syntax: "), std::string::npos) << p[0];
+}
+
+TEST_F(Files, UnknownKeySuggestsTheClosest) {
+  write("x.toml", "[model]\nbta = 0.5\n");
+  EXPECT_EQ(problems("x.toml"), Lines{"x.toml:2:1: model.bta: unknown key (did you mean model.beta?)"});
+}
+
+TEST_F(Files, WrongTypes) {
+  write("x.toml", "[experiment]\ntrials = 4.5\nseed = \"ten\"\n");
+  EXPECT_EQ(problems("x.toml"),
+            (Lines{"x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])",
+                   "x.toml:3:1: experiment.seed: must be an integer (allowed: an integer [0, 9007199254740991])"}));
+}
+
+TEST_F(Files, OutOfRangeValues) {
+  write("x.toml", "[model]\nalpha = 1.0\nbeta = 0\neta = -0.1\nepsilon = -1\n");
+  const auto p = problems("x.toml");
+  ASSERT_EQ(p.size(), 4u);
+  EXPECT_EQ(p[0], "x.toml:2:1: model.alpha: 1.0 is out of range (allowed: a number (0, 1))");
+  EXPECT_EQ(p[1], "x.toml:3:1: model.beta: 0 is out of range (allowed: a number (0, 1))");
+  EXPECT_EQ(p[2].rfind("x.toml:4:1: model.eta: -0.1 is out of range (allowed: a number >= 0", 0), 0u) << p[2];
+  EXPECT_EQ(p[3].rfind("x.toml:5:1: model.epsilon: -1 is out of range (allowed: a number >= 0", 0), 0u) << p[3];
+}
+
+TEST_F(Files, NegativeCountsAndSizes) {
+  write("x.toml", "[objects.plain]\ncount = -2\ndiameter = -0.01\n");
+  const auto p = problems("x.toml");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].rfind("x.toml:2:1: objects.plain.count: -2 is out of range", 0), 0u) << p[0];
+  EXPECT_EQ(p[1].rfind("x.toml:3:1: objects.plain.diameter: -0.01 is out of range", 0), 0u) << p[1];
+}
+
+TEST_F(Files, MissingInclude) {
+  write("x.toml", "include = [\"configs/nope.toml\"]\n");
+  EXPECT_EQ(problems("x.toml"),
+            Lines{"x.toml:1:12: include: cannot read \"configs/nope.toml\" (No such file or directory)"});
+}
+
+TEST_F(Files, CircularInclude) {
+  write("a.toml", "include = \"b.toml\"\n");
+  write("b.toml", "include = \"a.toml\"\n");
+  EXPECT_EQ(problems("a.toml"), Lines{"b.toml:1:11: include: circular include of \"a.toml\""});
+}
+
+TEST_F(Files, UnreadableFile) {
+  EXPECT_EQ(problems("missing.toml"), Lines{"missing.toml: cannot read the file (No such file or directory)"});
+}
+
+TEST_F(Files, LaterKeysOverrideEarlierOnesAndSetOverridesAll) {
+  write("configs/base.toml", "[model]\nbeta = 0.3\nalpha = 0.2\n");
+  write("x.toml", "include = [\"configs/base.toml\"]\n[model]\nbeta = 0.4\n");
+  auto e = load_experiment(fs::path("x.toml"));
+  EXPECT_EQ(e.reentrant.beta, 0.4);
+  EXPECT_EQ(e.reentrant.alpha, 0.2);
+  e = load_experiment(fs::path("x.toml"), {"model.beta=0.6"});
+  EXPECT_EQ(e.reentrant.beta, 0.6);
+}
+
+TEST_F(Files, ProblemsInIncludedFilesNameThatFile) {
+  write("configs/base.toml", "[model]\nbeta = 2\n");
+  write("x.toml", "include = \"configs/base.toml\"\n[experiment]\ntrials = 0\n");
+  EXPECT_EQ(problems("x.toml"),
+            (Lines{"configs/base.toml:2:1: model.beta: 2 is out of range (allowed: a number (0, 1))",
+                   "x.toml:3:1: experiment.trials: 0 is out of range (allowed: an integer [1, 100000])"}));
+}
+
+TEST_F(Files, BadSetOverride) {
+  write("x.toml", "");
+  EXPECT_EQ(problems("x.toml", {"model.beta=1.5"}),
+            Lines{"--set #1: model.beta: 1.5 is out of range (allowed: a number (0, 1))"});
+  EXPECT_EQ(problems("x.toml", {"nonsense"}),
+            Lines{"--set #1: nonsense: expected KEY=VALUE, e.g. --set model.beta=0.6"});
+}
+
+TEST_F(Files, ModelKeysDependOnTheModel) {
+  write("x.toml", "[experiment]\nmodel = \"smm\"\nstop_kind = \"small\"\n[model]\nalpha = 0.5\n");
+  const auto p = problems("x.toml");
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0].rfind("x.toml:5:1: model.alpha: unknown key", 0), 0u) << p[0];
+}
+
+TEST_F(Files, UnknownModel) {
+  write("x.toml", "[experiment]\nmodel = \"bayes\"\n");
+  EXPECT_EQ(problems("x.toml"),
+            Lines{"x.toml:2:1: experiment.model: \"bayes\" is not allowed (allowed: one of: reentrant, smm)"});
+}
+
+TEST_F(Files, StopKindMustBeAnObjectKind) {
+  write("x.toml", "[experiment]\nstop_kind = \"plane\"\n");
+  EXPECT_EQ(problems("x.toml"), Lines{"x.toml:2:1: experiment.stop_kind: \"plane\" is not an object kind "
+                                      "(allowed: one of: conductive, plain)"});
+}
+
+TEST_F(Files, ANewObjectKindStartsFromDefaultsAndAKnownOneFromItsModelDefault) {
+  write("x.toml", "[objects.plain]\ncount = 7\n[objects.conductive]\ncount = 3\n");
+  const auto e = load_experiment(fs::path("x.toml"));
+  ASSERT_EQ(e.objects.size(), 2u);
+  EXPECT_EQ(e.objects[1].name, "plain");
+  EXPECT_EQ(e.objects[1].count, 7);
+  EXPECT_EQ(e.objects[1].surface, categorize::world::default_objects_h()[1].surface);
+  EXPECT_TRUE(e.objects[0].conductive);
+}
+
+TEST_F(Files, ResolvedTomlLoadsBackToTheSameConfiguration) {
+  write("x.toml", "[model]\nbeta = 0.55\n[experiment]\ntrials = 2\n");
+  const auto e = load_experiment(fs::path("x.toml"));
+  write("y.toml", resolved_toml(e));
+  const auto again = load_experiment(fs::path("y.toml"));
+  EXPECT_EQ(resolved_toml(again).substr(resolved_toml(again).find('\n')),
+            resolved_toml(e).substr(resolved_toml(e).find('\n')));
+}
+
+TEST(BuiltIn, TheBuiltInDefaultIsExperimentsDefaultToml) {
+  const auto builtin = load_experiment(std::nullopt);
+  const auto file = load_experiment(fs::path(SOURCE_DIR) / "experiments/default.toml");
+  auto body = [](const Experiment& e) {
+    const auto t = resolved_toml(e);
+    return t.substr(t.find('\n'));
+  };
+  EXPECT_EQ(body(builtin), body(file));
+}

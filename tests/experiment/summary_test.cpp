@@ -1,0 +1,66 @@
+// Run-level tables from synthetic trials: the Fig 7 cumulative means and sds, trials.csv.
+#include "experiment/summary.h"
+
+#include <gtest/gtest.h>
+
+using namespace categorize::experiment;
+
+namespace {
+
+TrialResult trial(int index, const std::vector<std::string>& plain_outcomes) {
+  TrialResult t;
+  t.index = index;
+  t.seed = 100 + index;
+  t.steps = 1000;
+  int n = 0;
+  for (const auto& o : plain_outcomes) {
+    Encounter x;
+    x.index = ++n;
+    x.kind_index = n;
+    x.kind = "plain";
+    x.outcome = o;
+    t.encounters.push_back(x);
+  }
+  return t;
+}
+
+Experiment small_experiment() {
+  Experiment e = load_experiment(std::nullopt);
+  e.run.stop_encounters = 3;
+  return e;
+}
+
+}  // namespace
+
+TEST(Summary, CumulativeMeansAndSampleSd) {
+  const auto e = small_experiment();
+  // trial 0 explores, explores, ignores; trial 1 explores, ignores, ignores
+  const std::vector<TrialResult> trials = {trial(0, {"explored", "collected", "ignored"}),
+                                           trial(1, {"explored", "ignored", "ignored"})};
+  EXPECT_EQ(cumulative_csv(e, trials),
+            "plain_encounter,explored_mean,explored_sd,ignored_mean,ignored_sd\n"
+            "1,1,0,0,0\n"
+            "2,1.5,0.707107,0.5,0.707107\n"
+            "3,1.5,0.707107,1.5,0.707107\n");
+}
+
+TEST(Summary, TrialsTableCountsEachKindAndOutcome) {
+  const auto e = small_experiment();
+  auto t = trial(0, {"explored", "ignored", "ignored"});
+  t.status = "failed";
+  t.reason = "step cap 30000 reached, flagged";
+  EXPECT_EQ(trials_csv(e, {t}),
+            "trial,seed,steps,status,reason,conductive_explored,conductive_collected,conductive_ignored,"
+            "plain_explored,plain_collected,plain_ignored\n"
+            "0,100,1000,failed,\"step cap 30000 reached, flagged\",0,0,0,1,0,2\n");
+}
+
+TEST(Summary, EncountersRoundTripThroughTheirCsvRows) {
+  const std::string rows = "3,99,1,1,120,7,plain,explored\n3,99,2,1,300,2,conductive,collected\n";
+  const auto v = parse_encounters(rows);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[1].kind, "conductive");
+  EXPECT_EQ(v[1].outcome, "collected");
+  EXPECT_EQ(v[1].step, 300);
+  EXPECT_EQ(v[0].object, 7);
+}

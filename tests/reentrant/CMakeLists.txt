@@ -1,0 +1,10 @@
+add_executable(test_reentrant model_test.cpp)
+target_link_libraries(test_reentrant PRIVATE cat_reentrant GTest::gtest_main)
+gtest_discover_tests(test_reentrant)
+
+# closed loop with the ODE world, once it builds (dev check of explore / ignore behaviour)
+if(TARGET cat_world)
+  add_executable(test_reentrant_closed_loop closed_loop_test.cpp)
+  target_link_libraries(test_reentrant_closed_loop PRIVATE cat_reentrant cat_world GTest::gtest_main)
+  gtest_discover_tests(test_reentrant_closed_loop PROPERTIES LABELS slow DISCOVERY_TIMEOUT 30)
+endif()

@@ -1,0 +1,11 @@
+# tests of the [S] model (cat_smm)
+add_executable(test_smm smm_test.cpp alloc_test.cpp toy_arena_test.cpp)
+target_link_libraries(test_smm PRIVATE cat_smm fmt::fmt GTest::gtest_main)
+gtest_discover_tests(test_smm)
+
+# closed-loop development test against the ODE world (only once the world builds)
+if(TARGET cat_world)
+  add_executable(test_smm_closed_loop closed_loop_test.cpp world_circling_test.cpp)
+  target_link_libraries(test_smm_closed_loop PRIVATE cat_smm cat_world fmt::fmt GTest::gtest_main)
+  gtest_discover_tests(test_smm_closed_loop PROPERTIES LABELS "slow" DISCOVERY_TIMEOUT 30)
+endif()

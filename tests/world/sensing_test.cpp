@@ -1,0 +1,101 @@
+// tests/world/sensing_test.cpp: IR proximity, ambient light, analytic ray casts.
+#include <gtest/gtest.h>
+
+#include "support.h"
+#include "world/sensing.h"
+
+using namespace categorize;
+using namespace categorize::world;
+using namespace categorize::world::test;
+
+TEST(Rays, CircleAndWallsAnalytic) {
+  EXPECT_NEAR(detail::ray_circle(0, 0, 1, 0, 1, 0, 0.25), 0.75, 1e-12);
+  EXPECT_LT(detail::ray_circle(0, 0, 1, 0, 1, 0.3, 0.25), 0);
+  EXPECT_LT(detail::ray_circle(0, 0, -1, 0, 1, 0, 0.25), 0);
+  EXPECT_EQ(detail::ray_circle(1, 0, 1, 0, 1, 0, 0.25), 0);
+  EXPECT_NEAR(detail::ray_walls(0.2, 0.5, 1, 0, 1), 0.8, 1e-12);
+  EXPECT_NEAR(detail::ray_walls(0.5, 0.5, 0.6, -0.8, 1), 0.625, 1e-12);
+}
+
+// front sensors 2, 3 (+-10 degrees) as the robot is placed closer and closer to the right wall
+TEST(Ir, RisesMonotonicallyTowardAWallAndIsZeroBeyondRange) {
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  World w(p, {}, 1);
+  double last = -1;
+  int in_range = 0;
+  for (double gap = 0.08; gap >= 0.001; gap -= 0.001) {  // wall gap from the body surface
+    w.place_robot({1.0 - 0.0275 - gap, 0.5, 0});
+    const double r = w.observation().ir[2];
+    EXPECT_EQ(r, w.observation().ir[3]);
+    if (gap > p.ir_range + 0.001) {
+      EXPECT_EQ(r, 0) << gap;
+    }
+    if (gap < p.ir_range - 0.002) {
+      EXPECT_GT(r, last) << gap;  // strictly rising in range
+      ++in_range;
+    }
+    EXPECT_GE(r, last) << gap;
+    last = r;
+    EXPECT_EQ(w.observation().ir[6], 0);  // back sensors see nothing
+  }
+  EXPECT_GT(in_range, 30);
+  EXPECT_GT(last, 900);
+}
+
+TEST(Ir, RisesMonotonicallyTowardAnObject) {
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  World w(p, {kind("peg", 1)}, 2);
+  w.place_object(0, 0.7, 0.5);
+  double last = -1;
+  for (double gap = 0.06; gap >= 0.002; gap -= 0.001) {
+    w.place_robot({0.7 - 0.0075 - 0.0275 - gap, 0.5, 0});
+    const double r = std::max(w.observation().ir[2], w.observation().ir[3]);
+    if (gap > p.ir_range + 0.001) {
+      EXPECT_EQ(r, 0) << gap;
+    }
+    EXPECT_GE(r, last) << gap;
+    if (last > 10) {
+      EXPECT_GT(r, last) << gap;  // strictly rising once clearly in range
+    }
+    last = r;
+  }
+  EXPECT_GT(last, 700);
+  // an object at the left side is seen by sensor 0 only
+  w.place_robot({0.7, 0.5 - 0.0275 - 0.0075 - 0.01, 0});
+  EXPECT_GT(w.observation().ir[0], 200);
+  EXPECT_EQ(w.observation().ir[5], 0);
+}
+
+TEST(Ir, NoiseIsConfigurableAndOnlyInRange) {
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  p.ir_noise_sd = 20;
+  World w(p, {}, 3);
+  w.place_robot({1.0 - 0.0275 - 0.015, 0.5, 0});
+  std::vector<double> r;
+  for (int i = 0; i < 50; ++i) {
+    w.step(drive(0, 0));
+    r.push_back(w.observation().ir[2]);
+    EXPECT_EQ(w.observation().ir[6], 0);
+  }
+  double mean = 0, var = 0;
+  for (double x : r) mean += x / r.size();
+  for (double x : r) var += (x - mean) * (x - mean) / (r.size() - 1);
+  EXPECT_NEAR(std::sqrt(var), 20, 8);
+}
+
+TEST(Ambient, SensorsFacingTheNestReadBrighter) {
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  World w(p, {}, 4);
+  // nest at (0.12, 0.12): facing it (heading -135 deg) the front sensors are brighter than the back ones
+  w.place_robot({0.5, 0.5, -0.75 * kPi});
+  const auto& a = w.observation().ambient;
+  EXPECT_GT(a[2], a[6] + 20);
+  EXPECT_GT(a[3], a[7] + 20);
+  const double far = a[2];
+  w.place_robot({0.25, 0.25, -0.75 * kPi});
+  EXPECT_GT(w.observation().ambient[2], far + 50);  // nearer is brighter
+  for (double x : w.observation().ambient) {
+    EXPECT_GE(x, 0);
+    EXPECT_LE(x, 1023);
+  }
+}

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -109,6 +110,13 @@ std::vector<Param> parse_params(const Experiment& e, const std::vector<std::stri
 }
 
 double objective_value(const Experiment& e, const std::string& objective, const std::vector<TrialResult>& trials) {
+  const auto names = objective_names(e.run.model);
+  if (std::find(names.begin(), names.end(), objective) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw bad_input("--objective", fmt::format("\"{}\" is not an objective of model {} (allowed: one of: {})",
+                                               objective, e.run.model, list));
+  }
   for (const auto& t : trials)
     if (t.status != "ok") return kPenalty;
   double value = kPenalty;
@@ -148,11 +156,6 @@ double objective_value(const Experiment& e, const std::string& objective, const 
         errors += (x.kind == "large") == (x.outcome == "grasped");
       }
     value = counted ? static_cast<double>(errors) / counted : kPenalty;
-  } else {
-    std::string names;
-    for (const auto& n : objective_names(e.run.model)) names += (names.empty() ? "" : ", ") + n;
-    throw bad_input("--objective", fmt::format("\"{}\" is not an objective of model {} (allowed: one of: {})", objective,
-                                         e.run.model, names));
   }
   return std::isfinite(value) ? value : kPenalty;
 }

@@ -2,22 +2,28 @@
 # Killed with SIGKILL at random moments and started again, a run ends byte-identical to an
 # uninterrupted one; a different configuration over the folder is refused; Ctrl-C exits 130.
 source "$(dirname "$0")/lib.sh"
-"$bin" run "$here/short.toml" --jobs 2 --out "$tmp/whole" --quiet >/dev/null
+longer=(--set experiment.stop_encounters=12 --trials 6 --jobs 2)
+t0=$(date +%s%N)
+"$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/whole" --quiet >/dev/null
+whole_ms=$(( ($(date +%s%N) - t0) / 1000000 ))
 RANDOM=$$
-for attempt in 1 2 3 4; do
-  "$bin" run "$here/short.toml" --jobs 2 --out "$tmp/killed" --quiet >/dev/null 2>&1 &
+kills=0
+for attempt in 1 2 3 4 5; do
+  # kill at a random moment of what an uninterrupted run takes
+  "$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/killed" --quiet >/dev/null 2>&1 &
   pid=$!
-  sleep "0.$((RANDOM % 9 + 1))"
-  kill -9 $pid 2>/dev/null || true
+  sleep "$(awk -v ms=$whole_ms -v r=$RANDOM 'BEGIN { printf "%.3f", ms * (0.1 + 0.8 * r / 32768) / 1000 }')"
+  kill -9 $pid 2>/dev/null && kills=$((kills + 1)) || true
   wait $pid 2>/dev/null || true
 done
-"$bin" run "$here/short.toml" --jobs 2 --out "$tmp/killed" --quiet >/dev/null
+[ $kills -gt 0 ] || fail "no run was killed while running (whole run: ${whole_ms} ms)"
+"$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/killed" --quiet >/dev/null
 diff <(fingerprint "$tmp/whole") <(fingerprint "$tmp/killed") || fail "resumed run differs from the uninterrupted one"
 
 # another configuration over the same folder: refused, exit 2, nothing changed
 before=$(fingerprint "$tmp/killed")
 set +e
-msg=$("$bin" run "$here/short.toml" --set model.beta=0.6 --out "$tmp/killed" --quiet 2>&1)
+msg=$("$bin" run "$here/short.toml" "${longer[@]}" --set model.beta=0.6 --out "$tmp/killed" --quiet 2>&1)
 code=$?
 set -e
 [ $code -eq 2 ] || fail "a changed configuration should exit 2, got $code"
@@ -25,7 +31,8 @@ set -e
 [ "$(fingerprint "$tmp/killed")" = "$before" ] || fail "the refused run changed the folder"
 
 # SIGINT: stops, keeps what finished, says how to resume, exits 130
-"$bin" run "$here/short.toml" --jobs 1 --out "$tmp/int" > /dev/null 2> "$tmp/int.err" &
+"$bin" run "$here/short.toml" --trials 40 --set experiment.stop_encounters=40 --jobs 1 --out "$tmp/int" \
+  > /dev/null 2> "$tmp/int.err" &
 pid=$!
 sleep 1
 kill -INT $pid
@@ -35,4 +42,4 @@ code=$?
 set -e
 [ $code -eq 130 ] || fail "SIGINT should exit 130, got $code"
 grep -q "run the same command again to resume" "$tmp/int.err" || fail "no resume hint: $(cat "$tmp/int.err")"
-echo "resume: identical after 4 kills; refusal and SIGINT as documented"
+echo "resume: identical after $kills kills; refusal and SIGINT as documented"

@@ -16,7 +16,6 @@ SlurmctldHost=$node
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthAltTypes=
 CredType=cred/munge
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none

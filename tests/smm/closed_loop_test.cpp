@@ -29,7 +29,7 @@ struct InputStats {
   long n = 0;
 };
 struct Phase {
-  InputStats stats[2][2];  // kind x (left, right)
+  InputStats stats[2][2];     // kind x (left, right)
   Eigen::VectorXd act[2][2];  // summed SMM activation while circling
   dev::EncounterScore score;
   int lifted = 0, attempts = 0;
@@ -54,9 +54,11 @@ void run(SmmModel& m, world::World& w, long steps, Phase& ph, bool trace) {
     const auto& objs = w.objects();
     for (int i = 0; i < static_cast<int>(objs.size()); ++i) {
       if (!objs[i].present) continue;
-      const double g = std::hypot(objs[i].x - pose.x, objs[i].y - pose.y) - 0.0275 -
-                       0.5 * kinds[objs[i].kind].diameter;
-      if (g < gap) { gap = g; nearest = i; }
+      const double g = std::hypot(objs[i].x - pose.x, objs[i].y - pose.y) - 0.0275 - 0.5 * kinds[objs[i].kind].diameter;
+      if (g < gap) {
+        gap = g;
+        nearest = i;
+      }
     }
     const int kind = nearest >= 0 && kinds[objs[nearest].kind].name == "large" ? 1 : 0;
     ph.score.observe(m.probe(), nearest, gap, kind);
@@ -79,11 +81,12 @@ void run(SmmModel& m, world::World& w, long steps, Phase& ph, bool trace) {
     }
     was_grasping = m.probe().grasping;
     if (trace && t % 10 == 0)
-      std::printf("t %ld pose %.3f %.3f %.2f ph %d q %.2f L %.2f circ %d gap %.3f k %d ir %.0f %.0f %.0f %.0f "
-                  "%.0f %.0f | arm %.0f grip %.0f bar %.0f wt %.0f cmd %.3f %.3f\n",
-                  t, pose.x, pose.y, pose.heading, m.probe().phase, m.probe().q, m.probe().avoid_drive,
-                  m.probe().circling, gap, kind, o.ir[0], o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.ir[5], o.arm,
-                  o.gripper, o.barrier, o.weight, c.wheel_speed[0], c.wheel_speed[1]);
+      std::printf(
+          "t %ld pose %.3f %.3f %.2f ph %d q %.2f L %.2f circ %d gap %.3f k %d ir %.0f %.0f %.0f %.0f "
+          "%.0f %.0f | arm %.0f grip %.0f bar %.0f wt %.0f cmd %.3f %.3f\n",
+          t, pose.x, pose.y, pose.heading, m.probe().phase, m.probe().q, m.probe().avoid_drive, m.probe().circling, gap,
+          kind, o.ir[0], o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.ir[5], o.arm, o.gripper, o.barrier, o.weight,
+          c.wheel_speed[0], c.wheel_speed[1]);
     // the paper's plots: a lifted peg is removed from the gripper
     if (w.held_object() >= 0 && w.held_object_lifted()) {
       if (++carried == 10) {
@@ -163,8 +166,8 @@ TEST(SmmClosedLoop, OneTrialBeforeAndAfterLearning) {
       std::printf("\n");
     }
   }
-  std::printf("while v > 1/2 in training: %ld steps, mean max trace %.3f, mean trace sum %.3f\n",
-              training.value_steps, training.trace_max / std::max(1L, training.value_steps),
+  std::printf("while v > 1/2 in training: %ld steps, mean max trace %.3f, mean trace sum %.3f\n", training.value_steps,
+              training.trace_max / std::max(1L, training.value_steps),
               training.trace_sum / std::max(1L, training.value_steps));
   std::printf("|w_grasp| %.3f max %.3f  |w_avoid| %.3f max %.3f  ode messages %ld  wall %.1f s for %ld steps\n",
               m.grasp_weights().norm(), m.grasp_weights().maxCoeff(), m.avoid_weights().norm(),

@@ -21,7 +21,7 @@ struct KindScore {
 
 class EncounterScore {
  public:
-  double near = 0.02, far = 0.06;  // m, body surface to peg surface
+  double near = 0.02, far = 0.06;   // m, body surface to peg surface
   std::array<KindScore, 2> kind{};  // index = ground-truth kind (scoring only)
 
   // peg = nearest peg index or -1, gap = its surface gap, kind_of = its kind (0/1)

@@ -76,7 +76,7 @@ TEST(Processes, ObstacleOnTheRightTurnsLeftAndGrowsWithProximity) {
   EXPECT_GT(turn_of(far), 0.0);
   EXPECT_GT(turn_of(near), turn_of(far));  // grows with proximity
   const Wheels mirror = avoid_obstacle(p, prox({0.2, 0.8, 0.6, 0, 0, 0}));
-  EXPECT_GT(mirror.left, mirror.right);    // obstacle left -> turn right
+  EXPECT_GT(mirror.left, mirror.right);  // obstacle left -> turn right
   EXPECT_NEAR(turn_of(mirror), -turn_of(near), 1e-12);
   const Wheels none = avoid_obstacle(p, prox({}));
   EXPECT_EQ(none.left, 0.0);
@@ -86,7 +86,7 @@ TEST(Processes, ObstacleOnTheRightTurnsLeftAndGrowsWithProximity) {
 TEST(Processes, HeadOnObstacleStillTurns) {
   const SmmParams p = defaults();
   const Wheels w = avoid_obstacle(p, prox({0, 0, 0.7, 0.7, 0, 0}));
-  EXPECT_GT(turn_of(w), 0.0);  // the tie-break turns left
+  EXPECT_GT(turn_of(w), 0.0);        // the tie-break turns left
   EXPECT_LT(w.left + w.right, 0.0);  // and brakes
 }
 
@@ -124,8 +124,16 @@ TEST(Processes, LeaveTurnsAwayFromTheContact) {
 TEST(Processes, BringToNestTurnsTowardsTheLight) {
   const SmmParams p = defaults();
   Light left{}, right{};
-  left[0] = 0.9; left[1] = 0.6; left[2] = 0.3; right[5] = 0.9; right[4] = 0.6; right[3] = 0.3;
-  for (int i = 0; i < 8; ++i) { left[i] += 0.05; right[i] += 0.05; }
+  left[0] = 0.9;
+  left[1] = 0.6;
+  left[2] = 0.3;
+  right[5] = 0.9;
+  right[4] = 0.6;
+  right[3] = 0.3;
+  for (int i = 0; i < 8; ++i) {
+    left[i] += 0.05;
+    right[i] += 0.05;
+  }
   EXPECT_GT(turn_of(bring_to_nest(p, left, 1.0)), 0.0);
   EXPECT_LT(turn_of(bring_to_nest(p, right, 1.0)), 0.0);
   // activity scales the influence
@@ -173,7 +181,7 @@ TEST(SmmModel, ObstacleOnTheRightMakesTheRobotTurnLeft) {
 // peg: the turn-towards and avoid processes together must keep a lateral sensor on (circling).
 namespace {
 struct Toy {
-  double x = 0, y = 0, heading = 0;  // robot centre, m / rad
+  double x = 0, y = 0, heading = 0;    // robot centre, m / rad
   double px = 0, py = 0, pr = 0.0075;  // peg
   static constexpr double kBody = 0.0275, kRange = 0.04, kBase = 0.053;
 
@@ -233,7 +241,7 @@ TEST(SmmModel, LateralContactMakesTheRobotCircleThePeg) {
         ASSERT_GT(toy.gap(), 0.0) << "hit the peg at step " << t;
       }
       EXPECT_GT(on, 240) << "radius " << radius << " side " << side;  // lateral sensor kept on
-      EXPECT_GT(side * turned, 2 * 6.283) << "radius " << radius;    // went round more than twice
+      EXPECT_GT(side * turned, 2 * 6.283) << "radius " << radius;     // went round more than twice
       EXPECT_LT(toy.gap(), 0.04);
     }
   }
@@ -244,8 +252,14 @@ TEST(SmmModel, LateralContactMakesTheRobotCircleThePeg) {
 namespace {
 SensoryMotorMap small_map(float beta = 0.8f) {
   SomParams sp;
-  sp.rows = 5; sp.cols = 5; sp.dim = 3; sp.beta = beta;
-  sp.rate = 0.5f; sp.rate_final = 0.5f; sp.radius = 1.0f; sp.radius_final = 1.0f;
+  sp.rows = 5;
+  sp.cols = 5;
+  sp.dim = 3;
+  sp.beta = beta;
+  sp.rate = 0.5f;
+  sp.rate_final = 0.5f;
+  sp.radius = 1.0f;
+  sp.radius_final = 1.0f;
   Rng rng(11);
   return SensoryMotorMap(sp, Eigen::VectorXf::Zero(3), Eigen::VectorXf::Ones(3), rng);
 }
@@ -255,8 +269,8 @@ float dist(const SensoryMotorMap& m, int i, const Eigen::VectorXf& in) { return 
 TEST(SensoryMotorMap, KohonenMovesTheWinnerTowardTheInputAndNeighboursLess) {
   SensoryMotorMap m = small_map();
   Eigen::VectorXf in(3);
-  in << 2.0f, -1.0f, 0.5f;  // far from all weights: every unit moves visibly
-  const int winner = 12;    // centre of the 5x5 grid
+  in << 2.0f, -1.0f, 0.5f;                  // far from all weights: every unit moves visibly
+  const int winner = 12;                    // centre of the 5x5 grid
   const int at1 = 13, at2 = 14, diag = 18;  // grid distance 1, 2, sqrt 2
   const float d0 = dist(m, winner, in), d1 = dist(m, at1, in), d2 = dist(m, at2, in), dd = dist(m, diag, in);
   m.learn(in, winner, 1.0f);
@@ -423,11 +437,11 @@ TEST(GraspMovement, BiasTriggersAGraspAfterCirclingAndALiftRewardsTheAssociation
   ASSERT_GT(r.first_grasp, 20) << "grasp came without circling first";
   EXPECT_LT(r.first_grasp, 80);
   ASSERT_GT(r.carry, r.first_grasp);
-  EXPECT_GT(m.grasp_weights().maxCoeff(), 0.0f);      // v > 0 with Q and the trace: Eq. 4 grew
-  EXPECT_EQ(m.avoid_weights().maxCoeff(), 0.0f);       // no failed lift
+  EXPECT_GT(m.grasp_weights().maxCoeff(), 0.0f);  // v > 0 with Q and the trace: Eq. 4 grew
+  EXPECT_EQ(m.avoid_weights().maxCoeff(), 0.0f);  // no failed lift
   EXPECT_EQ(r.max_fail, 0.0);
   ASSERT_GT(r.free_again, r.carry) << "the removed peg was not noticed";
-  EXPECT_EQ(m.step(plant.observe(m)).gripper, 0.0);    // gripper open again, carrying on
+  EXPECT_EQ(m.step(plant.observe(m)).gripper, 0.0);  // gripper open again, carrying on
 }
 
 TEST(GraspMovement, AFailedLiftLetsGoAndTeachesAvoiding) {

@@ -25,8 +25,13 @@ class Arena {
 
   Arena(int small, int large, std::uint64_t seed) : rng_(seed) {
     for (int i = 0; i < small + large; ++i) pegs_.push_back(free_peg(i >= small));
-    x_ = 0.5; y_ = 0.5; heading_ = rng_.uniform(-3.14, 3.14);
-    while (blocked(x_, y_)) { x_ = rng_.uniform(0.1, 0.9); y_ = rng_.uniform(0.1, 0.9); }
+    x_ = 0.5;
+    y_ = 0.5;
+    heading_ = rng_.uniform(-3.14, 3.14);
+    while (blocked(x_, y_)) {
+      x_ = rng_.uniform(0.1, 0.9);
+      y_ = rng_.uniform(0.1, 0.9);
+    }
   }
 
   const std::vector<Peg>& pegs() const { return pegs_; }
@@ -40,7 +45,10 @@ class Arena {
     gap = 1e9;
     for (int i = 0; i < static_cast<int>(pegs_.size()); ++i) {
       const double g = std::hypot(pegs_[i].x - x_, pegs_[i].y - y_) - kBody - pegs_[i].r;
-      if (g < gap) { gap = g; best = i; }
+      if (g < gap) {
+        gap = g;
+        best = i;
+      }
     }
     return best;
   }
@@ -84,7 +92,10 @@ class Arena {
     if (heavy) arm_ = std::max(arm_, 245.0);
     gripper_ += std::clamp(c.gripper - gripper_, -60.0, 60.0);
     if (held_ < 0 && gripper_ > 200) held_ = in_fingers();
-    if (held_ >= 0 && gripper_ < 100) { held_ = -1; lifted_ = false; }
+    if (held_ >= 0 && gripper_ < 100) {
+      held_ = -1;
+      lifted_ = false;
+    }
     lifted_ = held_ >= 0 && !heavy && arm_ < 160;
     // unicycle; a move into a wall is refused (the robot stalls); pegs in the way are pushed
     const double v = 0.5 * (c.wheel_speed[0] + c.wheel_speed[1]);

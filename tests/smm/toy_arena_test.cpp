@@ -1,7 +1,7 @@
 // tests/smm/toy_arena_test.cpp: the [S] model in a closed loop with the kinematic toy arena
 // (tests/smm/toy_arena.h), no ODE. Prints the before / training / after encounter table.
-#include "encounter_score.h"
 #include "toy_arena.h"
+#include "encounter_score.h"
 
 #include <gtest/gtest.h>
 
@@ -24,10 +24,18 @@ void run(SmmModel& m, toy::Arena& arena, long steps, Phase& ph) {
     const robot::Observation o = arena.observe();
     const robot::Command c = m.step(o);
     if (std::getenv("SMM_TRACE") && t % std::atol(std::getenv("SMM_TRACE")) == 0)
-      std::printf("held %d gap %.4f t %ld pos %.3f %.3f ph %d q %.2f L %.2f circ %d ir %.0f %.0f %.0f %.0f %.0f %.0f %.0f %.0f cmd %.3f %.3f arm %.0f grip %.0f\n",
-                  arena.held(), [&] { double g; arena.nearest(g); return g; }(), t, arena.x(), arena.y(), m.probe().phase, m.probe().q, m.probe().avoid_drive, m.probe().circling,
-                  o.ir[0], o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.ir[5], o.ir[6], o.ir[7], c.wheel_speed[0],
-                  c.wheel_speed[1], o.arm, o.gripper);
+      std::printf(
+          "held %d gap %.4f t %ld pos %.3f %.3f ph %d q %.2f L %.2f circ %d ir %.0f %.0f %.0f %.0f %.0f %.0f %.0f %.0f "
+          "cmd %.3f %.3f arm %.0f grip %.0f\n",
+          arena.held(),
+          [&] {
+            double g;
+            arena.nearest(g);
+            return g;
+          }(),
+          t, arena.x(), arena.y(), m.probe().phase, m.probe().q, m.probe().avoid_drive, m.probe().circling, o.ir[0],
+          o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.ir[5], o.ir[6], o.ir[7], c.wheel_speed[0], c.wheel_speed[1], o.arm,
+          o.gripper);
     arena.step(c);
     double gap = 0;
     const int peg = arena.nearest(gap);
@@ -69,7 +77,7 @@ TEST(ToyArena, ClosedLoopRunsAndBothAssociationsLearn) {
   for (const auto* ph : {&before, &training, &after})
     for (int k = 0; k < 2; ++k) EXPECT_GT(ph->score.kind[k].encounters, 3);
   EXPECT_GT(before.score.kind[0].grasps + before.score.kind[1].grasps, 0);  // the bias grasps
-  EXPECT_GT(training.lifted, 0);                                              // small pegs lift
-  EXPECT_GT(m.grasp_weights().maxCoeff(), 0.0f);                              // v (weight) taught Q
-  EXPECT_GT(m.avoid_weights().maxCoeff(), 0.0f);                              // failed lifts taught L
+  EXPECT_GT(training.lifted, 0);                                            // small pegs lift
+  EXPECT_GT(m.grasp_weights().maxCoeff(), 0.0f);                            // v (weight) taught Q
+  EXPECT_GT(m.avoid_weights().maxCoeff(), 0.0f);                            // failed lifts taught L
 }

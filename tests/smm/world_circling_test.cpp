@@ -26,8 +26,10 @@ TEST(SmmWorldCircling, KeepsALateralSensorOnAndGoesRound) {
       auto kinds = world::default_objects_s();
       kinds[0].count = kind == 0 ? 1 : 0;
       kinds[1].count = kind == 1 ? 1 : 0;
-      if (kinds[0].count == 0) kinds.erase(kinds.begin());
-      else kinds.pop_back();
+      if (kinds[0].count == 0)
+        kinds.erase(kinds.begin());
+      else
+        kinds.pop_back();
       world::WorldParams wp = world::default_world_params();
       world::World w(wp, kinds, 7);
       const double r = 0.5 * kinds[0].diameter;

@@ -12,7 +12,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.real("model.beta", &P::beta, 0.85, Bounds::open(0, 1), "1",
            "[H] Eq. 2 decay; time constant -step/ln(beta) = 0.62 s: smooths sensor noise, bridges the ~1 s between foveating an object and feeling it.");
     t.real("model.eta", &P::eta, 0.03, Bounds::at_least(0), "1/step",
-           "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift; with value 0.5 and area activity ~0.9 the logistic growth of the feature->attention weights from w0 crosses the loop-breaking level (mean weight ~0.033) after ~50 value-on steps, i.e. about 6 plain explorations. 0 disables learning.");
+           "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift; with value 0.5 and area activity ~0.9 the logistic growth of the feature->attention weights from w0 crosses the loop-breaking level (mean weight ~0.033) after ~50 value-on steps, i.e. about 6 plain explorations (design estimate; in the closed loop the shift is slower, see docs/model-reentrant.md). 0 disables learning.");
     t.real("model.epsilon", &P::epsilon, 0.6, Bounds::at_least(0), "1/step",
            "[H] Eq. 3 decay; eta/epsilon = 0.05 puts the weight fixed point eta a_j/epsilon where ~10 active units of an area drive a target unit to ~0.5.");
     t.boolean("model.reentry", &P::reentry, true,

@@ -90,11 +90,10 @@ double object_bearing(const Proximity& x, double& strength) {
   return sum > 1e-9 ? weighted / sum : 0.0;
 }
 
-void association_update(float v, float q, const Eigen::Ref<const Eigen::VectorXf>& a, Eigen::VectorXf& w,
-                        float eta, float epsilon) {
+void association_update(float v, float q, const Eigen::Ref<const Eigen::VectorXf>& a, Eigen::VectorXf& w, float eta,
+                        float epsilon) {
   if (v == 0.0f) return;
-  for (Eigen::Index j = 0; j < w.size(); ++j)
-    w[j] += v * (eta * q * a[j] - epsilon * (q + a[j]) * w[j]);  // [S] Eq. 4
+  for (Eigen::Index j = 0; j < w.size(); ++j) w[j] += v * (eta * q * a[j] - epsilon * (q + a[j]) * w[j]);  // [S] Eq. 4
 }
 
 }  // namespace categorize::smm

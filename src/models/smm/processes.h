@@ -14,19 +14,22 @@
 
 namespace categorize::smm {
 
-using Proximity = std::array<double, robot::kIrCount>;     // x_i = ir_i / 1023
-using Light = std::array<double, robot::kAmbientCount>;    // ambient_i / 1023
+using Proximity = std::array<double, robot::kIrCount>;   // x_i = ir_i / 1023
+using Light = std::array<double, robot::kAmbientCount>;  // ambient_i / 1023
 
 struct Wheels {
   double left = 0;   // m/s
   double right = 0;  // m/s
-  Wheels& operator+=(const Wheels& o) { left += o.left; right += o.right; return *this; }
+  Wheels& operator+=(const Wheels& o) {
+    left += o.left;
+    right += o.right;
+    return *this;
+  }
 };
 inline Wheels turn_left(double amount) { return {-amount, amount}; }  // + = turn left, - = right
 
 // bearing of the sensors 0..7 in rad, + = left of the heading
-constexpr std::array<double, 8> kSensorBearing = {1.5708, 0.7854, 0.1745, -0.1745, -0.7854, -1.5708,
-                                                   -2.7925, 2.7925};
+constexpr std::array<double, 8> kSensorBearing = {1.5708, 0.7854, 0.1745, -0.1745, -0.7854, -1.5708, -2.7925, 2.7925};
 
 double logistic(double x);
 // soft threshold with exact zeros: 0 below centre - half_width, 1 above centre + half_width,
@@ -59,7 +62,7 @@ double object_bearing(const Proximity& x, double& strength);
 double front_balance(const Proximity& x, double& front);
 
 // [S] Eq. 4: dw_j = v (eta Q a_j - epsilon (Q + a_j) w_j), for all j.
-void association_update(float v, float q, const Eigen::Ref<const Eigen::VectorXf>& a, Eigen::VectorXf& w,
-                        float eta, float epsilon);
+void association_update(float v, float q, const Eigen::Ref<const Eigen::VectorXf>& a, Eigen::VectorXf& w, float eta,
+                        float epsilon);
 
 }  // namespace categorize::smm

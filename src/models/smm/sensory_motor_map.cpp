@@ -5,8 +5,7 @@
 
 namespace categorize::smm {
 
-SensoryMotorMap::SensoryMotorMap(const SomParams& p, const Eigen::VectorXf& lo, const Eigen::VectorXf& hi,
-                                 Rng& rng)
+SensoryMotorMap::SensoryMotorMap(const SomParams& p, const Eigen::VectorXf& lo, const Eigen::VectorXf& hi, Rng& rng)
     : p_(p),
       weights_(p.dim, p.rows * p.cols),
       activation_(Eigen::VectorXf::Zero(p.rows * p.cols)),
@@ -17,8 +16,7 @@ SensoryMotorMap::SensoryMotorMap(const SomParams& p, const Eigen::VectorXf& lo, 
   for (int i = 0; i < units(); ++i) {
     grid_row_[i] = i / p.cols;
     grid_col_[i] = i % p.cols;
-    for (int d = 0; d < p.dim; ++d)
-      weights_(d, i) = static_cast<float>(rng.uniform(lo[d], hi[d]));
+    for (int d = 0; d < p.dim; ++d) weights_(d, i) = static_cast<float>(rng.uniform(lo[d], hi[d]));
   }
 }
 

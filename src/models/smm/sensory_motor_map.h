@@ -17,7 +17,7 @@ namespace categorize::smm {
 
 struct SomParams {
   int rows = 10, cols = 10, dim = 18;
-  float beta = 0.8f;               // [S] Eq. 3
+  float beta = 0.8f;  // [S] Eq. 3
   float rate = 0.1f, rate_final = 0.01f;
   float radius = 3.0f, radius_final = 0.7f;
   float decay_steps = 2000.0f;
@@ -36,10 +36,10 @@ class SensoryMotorMap {
 
   int units() const { return static_cast<int>(activation_.size()); }
   int dim() const { return static_cast<int>(weights_.rows()); }
-  const Eigen::MatrixXf& weights() const { return weights_; }          // (dim x units)
-  Eigen::MatrixXf& mutable_weights() { return weights_; }              // tests
-  const Eigen::VectorXf& activation() const { return activation_; }    // (units), raw Eq. 3
-  const Eigen::VectorXf& normalized() const { return normalized_; }    // (units), (1-beta) a
+  const Eigen::MatrixXf& weights() const { return weights_; }        // (dim x units)
+  Eigen::MatrixXf& mutable_weights() { return weights_; }            // tests
+  const Eigen::VectorXf& activation() const { return activation_; }  // (units), raw Eq. 3
+  const Eigen::VectorXf& normalized() const { return normalized_; }  // (units), (1-beta) a
   float beta() const { return p_.beta; }
   float current_rate() const;
   float current_radius() const;
@@ -47,9 +47,9 @@ class SensoryMotorMap {
 
  private:
   SomParams p_;
-  Eigen::MatrixXf weights_;     // (dim x units), column i = w_i
-  Eigen::VectorXf activation_;  // (units)
-  Eigen::VectorXf normalized_;  // (units)
+  Eigen::MatrixXf weights_;              // (dim x units), column i = w_i
+  Eigen::VectorXf activation_;           // (units)
+  Eigen::VectorXf normalized_;           // (units)
   Eigen::VectorXi grid_row_, grid_col_;  // (units)
   double k_ = 0;
 };

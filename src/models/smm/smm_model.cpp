@@ -67,8 +67,11 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   for (int i = 0; i < robot::kIrCount; ++i) x[i] = std::clamp(obs.ir[i] / 1023.0, 0.0, 1.0);
   for (int i = 0; i < robot::kAmbientCount; ++i) light[i] = std::clamp(obs.ambient[i] / 1023.0, 0.0, 1.0);
 
-  // value system: the weight sensor ("reinforcement whenever the weight sensor is on")
-  const double value = ramp(obs.weight, p_.weight_threshold, p_.weight_width);
+  // value system: the weight sensor ("reinforcement whenever the weight sensor is on"), with a
+  // short memory so that a lift the harness ends at once still counts for a few steps
+  value_ = std::max(ramp(obs.weight, p_.weight_threshold, p_.weight_width), p_.value_memory * value_);
+  const double value = value_;
+  const double weight_now = ramp(obs.weight, p_.weight_threshold, p_.weight_width);
 
   // turn towards object: which lateral sensor is (or just was) on
   update_contact(p_, x, contact_left_, contact_right_);
@@ -101,7 +104,7 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   const double smm_to_avoid = std::max(0.0, avoid_assoc - p_.assoc_competition * grasp_assoc);
 
   // processes writing onto the speed quantities
-  lifted_ = phase_ == GraspPhase::carry ? value : 0.0;
+  lifted_ = phase_ == GraspPhase::carry ? weight_now : 0.0;
   outputs_.forward = move_forward(p_);
   outputs_.avoid = avoid_obstacle(p_, x);
   outputs_.leave = leave_object(p_, avoid_drive_, contact_left_, contact_right_);
@@ -116,15 +119,17 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   turn_persistence_ += (dt / p_.turn_persistence_tau) * (turn_now - turn_persistence_);
   const double turn_activity = std::min(1.0, std::fabs(turn_persistence_) / p_.turn_reference);
   if (moving_freely) {
-    q_ += dt * (p_.bias_rate * turn_activity + p_.smm_q_gain * smm_to_q -
-                p_.leave_q_inhibition * avoid_drive_ - q_ / p_.q_tau);
+    q_ += dt * (p_.bias_rate * turn_activity + p_.smm_q_gain * smm_to_q - p_.leave_q_inhibition * avoid_drive_ -
+                q_ / p_.q_tau);
     q_ = std::max(0.0, q_);
   }
 
-  grasp_program(obs, x, value);
+  grasp_program(obs, x, weight_now);
 
   // avoid drive L: a failed lift and the SMM push it up (saturating at 1), it leaks
-  const double drive = p_.leave_fail_drive * std::max(fail_value_, missed_) + p_.smm_leave_gain * smm_to_avoid;
+  const double after_failure = phase_ == GraspPhase::release && failed_ ? 1.0 : 0.0;
+  const double drive =
+      p_.leave_fail_drive * std::max({after_failure, fail_value_, missed_}) + p_.smm_leave_gain * smm_to_avoid;
   avoid_drive_ += dt * (std::max(0.0, drive) * (1.0 - avoid_drive_) - avoid_drive_ / p_.leave_tau);
   avoid_drive_ = std::clamp(avoid_drive_, 0.0, 1.0);
 
@@ -179,12 +184,12 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
 
   Wheels own;
   double inhibit = 1.0;
-  fail_value_ = 0;
+  fail_value_ *= p_.value_memory;  // the failed-lift value system has the same memory as v
   missed_ = 0;
   ++phase_steps_;
-  auto end_attempt = [&](bool failed) {
-    q_ = 0;
+  auto end_attempt = [&](bool failed) {  // Q is held through the release, reset when it ends
     failed_ = failed;
+    if (failed) fail_value_ = 1.0;  // F: a peg was in the fingers but the weight stayed low
     begin(GraspPhase::release);
   };
 
@@ -215,8 +220,10 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
       double front = 0;
       const double balance = front_balance(x, front);
       const bool ahead = x[2] > p_.centre_min && x[3] > p_.centre_min;
-      if (front > 2 * p_.centre_min) own = turn_left(p_.orient_speed * balance);
-      else own = turn_left(p_.orient_speed * (strength > kSeen ? bearing : side_ * 1.5708));
+      if (front > 2 * p_.centre_min)
+        own = turn_left(p_.orient_speed * balance);
+      else
+        own = turn_left(p_.orient_speed * (strength > kSeen ? bearing : side_ * 1.5708));
       // hold the object in the approach window: the lowered gripper's barrier crosses ~22 mm ahead
       // of the body, so a near surface at ~10-20 mm puts a 1.5 or 3 cm peg across it
       const double nearest = std::max(x[2], x[3]);
@@ -224,8 +231,10 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
       const bool too_far = nearest < p_.approach_min;
       if (too_close) own += Wheels{-p_.creep_speed, -p_.creep_speed};
       if (ahead && too_far) own += Wheels{p_.creep_speed, p_.creep_speed};
-      if (ahead && !too_close && !too_far && std::fabs(balance) < p_.centre_tolerance) begin(GraspPhase::lower);
-      else if (phase_steps_ >= p_.orient_max_steps) end_attempt(false);
+      if (ahead && !too_close && !too_far && std::fabs(balance) < p_.centre_tolerance)
+        begin(GraspPhase::lower);
+      else if (phase_steps_ >= p_.orient_max_steps)
+        end_attempt(false);
       break;
     }
     case GraspPhase::lower: {
@@ -256,7 +265,8 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
     case GraspPhase::lift: {
       arm_target_ = p_.arm_up;
       gripper_target_ = p_.gripper_closed;
-      if (value >= 0.5) begin(GraspPhase::carry);
+      if (value >= 0.5)
+        begin(GraspPhase::carry);
       else if (phase_steps_ >= p_.lift_steps)
         end_attempt(barrier_seen_ && holding);  // in the fingers but not lifted: too heavy
       break;
@@ -269,8 +279,8 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
       if (!holding && value < 0.5) {  // the peg is gone: open and carry on
         end_attempt(false);
         delivered_ = true;
-      }
-      else if (front_light >= p_.nest_release_light) begin(GraspPhase::deposit);
+      } else if (front_light >= p_.nest_release_light)
+        begin(GraspPhase::deposit);
       break;
     }
     case GraspPhase::deposit: {
@@ -286,9 +296,9 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
       gripper_target_ = 0;
       own = {-p_.creep_speed, -p_.creep_speed};
       if (obs.gripper < 0.25 * p_.gripper_closed || 2 * phase_steps_ >= p_.release_steps) arm_target_ = p_.arm_up;
-      fail_value_ = failed_ ? 1.0 : 0.0;  // value of a failed lift, for the avoid association
-      missed_ = failed_ || delivered_ ? 0.0 : 1.0;  // a miss also turns the robot away
+      missed_ = failed_ || delivered_ ? 0.0 : 1.0;  // a miss also turns the robot away (no value)
       if (phase_steps_ >= p_.release_steps) {
+        q_ = 0;
         failed_ = false;
         delivered_ = false;
         begin(GraspPhase::free);

@@ -30,19 +30,19 @@ enum class GraspPhase : int { free = 0, orient, lower, creep, close, lift, carry
 
 // Logged by the harness each step (no ground truth in here).
 struct Probe {
-  double q = 0;            // grasp quantity Q
-  double value = 0;        // value signal v(t) (weight sensor)
-  int winner = 0;          // SMM best-matching unit (largest leaky activation)
-  bool grasping = false;   // executing a grasp attempt: arm lowering, creeping, gripper closing, lifting
-  bool circling = false;   // turn towards object active (contact trace > 1/2, no grasp movement)
-  int direction = 0;       // +1 = object on the left, -1 = on the right, 0 = none
+  double q = 0;                       // grasp quantity Q
+  double value = 0;                   // value signal v(t) (weight sensor)
+  int winner = 0;                     // SMM best-matching unit (largest leaky activation)
+  bool grasping = false;              // executing a grasp attempt: arm lowering, creeping, gripper closing, lifting
+  bool circling = false;              // turn towards object active (contact trace > 1/2, no grasp movement)
+  int direction = 0;                  // +1 = object on the left, -1 = on the right, 0 = none
   const float* activation = nullptr;  // current SMM activation (units values), [S] Eq. 3
   int units = 0;
   // extras
-  double avoid_drive = 0;  // L
-  double fail_value = 0;   // value of a failed lift F(t) for the avoid association
-  double grasp_drive = 0;  // g = logistic((Q - threshold)/width)
-  int phase = 0;           // GraspPhase
+  double avoid_drive = 0;             // L
+  double fail_value = 0;              // value of a failed lift F(t) for the avoid association
+  double grasp_drive = 0;             // g = logistic((Q - threshold)/width)
+  int phase = 0;                      // GraspPhase
   const float* normalized = nullptr;  // (1 - beta) a, in [0, 1]
 };
 
@@ -51,7 +51,11 @@ struct ProcessOutputs {
   Wheels forward, avoid, leave, turn, nest, grasp;
   Wheels sum() const {
     Wheels s = forward;
-    s += avoid; s += leave; s += turn; s += nest; s += grasp;
+    s += avoid;
+    s += leave;
+    s += turn;
+    s += nest;
+    s += grasp;
     return s;
   }
 };
@@ -73,40 +77,44 @@ class SmmModel {
   const Eigen::VectorXf& avoid_weights() const { return w_avoid_; }  // (units) u_j: SMM -> L
   Eigen::VectorXf& mutable_grasp_weights() { return w_grasp_; }
   Eigen::VectorXf& mutable_avoid_weights() { return w_avoid_; }
-  const Eigen::VectorXf& input() const { return input_; }            // (8 + history)
-  const Eigen::VectorXf& circling_trace() const { return trace_; }   // (units)
+  const Eigen::VectorXf& input() const { return input_; }           // (8 + history)
+  const Eigen::VectorXf& circling_trace() const { return trace_; }  // (units)
   const SmmParams& params() const { return p_; }
   GraspPhase phase() const { return phase_; }
 
  private:
   void grasp_program(const robot::Observation& obs, const Proximity& x, double value);
-  void begin(GraspPhase ph) { phase_ = ph; phase_steps_ = 0; }
+  void begin(GraspPhase ph) {
+    phase_ = ph;
+    phase_steps_ = 0;
+  }
 
   SmmParams p_;
   bool learning_ = true;
   SensoryMotorMap map_;
-  Eigen::VectorXf input_;     // (8 + history), scaled SMM input
-  Eigen::VectorXf omega_;     // (history), omega(t-1), omega(t-2), ...  m/s
-  Eigen::VectorXf trace_;     // (units), SMM activation held from circling
-  Eigen::VectorXf w_grasp_;   // (units), SMM -> Q
-  Eigen::VectorXf w_avoid_;   // (units), SMM -> L
+  Eigen::VectorXf input_;    // (8 + history), scaled SMM input
+  Eigen::VectorXf omega_;    // (history), omega(t-1), omega(t-2), ...  m/s
+  Eigen::VectorXf trace_;    // (units), SMM activation held from circling
+  Eigen::VectorXf w_grasp_;  // (units), SMM -> Q
+  Eigen::VectorXf w_avoid_;  // (units), SMM -> L
 
   // internal quantities
   double contact_left_ = 0, contact_right_ = 0;
   double turn_persistence_ = 0;  // m/s, low-passed signed turn output of turn towards object
-  double q_ = 0;          // grasp quantity
-  double avoid_drive_ = 0;  // L
-  double fail_value_ = 0;   // F
+  double q_ = 0;                 // grasp quantity
+  double avoid_drive_ = 0;       // L
+  double fail_value_ = 0;        // F, value of a failed lift (event with memory)
+  double value_ = 0;             // v, weight value system (with memory)
   GraspPhase phase_ = GraspPhase::free;
   int phase_steps_ = 0;
-  int side_ = 0;            // +1 left, -1 right: where the object was when the movement began
+  int side_ = 0;  // +1 left, -1 right: where the object was when the movement began
   bool barrier_seen_ = false;
   int arm_stuck_steps_ = 0;
   bool failed_ = false;     // the current release follows a failed lift
   bool delivered_ = false;  // the current release follows a lift (peg taken or put down)
   double missed_ = 0;       // the current release follows a miss (nothing in the fingers)
   double arm_target_ = 0, gripper_target_ = 0;
-  double lifted_ = 0;       // bring-to-nest activity from the value signal
+  double lifted_ = 0;  // bring-to-nest activity from the value signal
 
   ProcessOutputs outputs_;
   Probe probe_;

@@ -127,6 +127,10 @@ ParamTable<SmmParams> build() {
          "DEVIATION: value of a failed lift (peg in the fingers, arm lifting, weight low) for the "
          "SMM -> avoid association; 0 gives the paper's single value system");
 
+  t.real("model.value_memory", &P::value_memory, 0.8, Bounds::closed(0, 1), "1/step",
+         "both value systems decay with this retention after their event (~5 steps): a lift the "
+         "harness ends at once (it takes the peg when lifted) and a failed lift then weigh alike in Eq. 4");
+
   // avoid drive
   t.real("model.leave_tau", &P::leave_tau, 2.0, Bounds::above(0), "s",
          "leak of the avoid drive L: long enough to turn away and get clear of the peg");
@@ -153,7 +157,8 @@ ParamTable<SmmParams> build() {
          "the nest is reached when the brightest front ambient sensor exceeds this: put the peg down");
 
   // SMM
-  t.integer("model.smm_rows", &P::smm_rows, 10, Bounds::at_least(1), "units", "SMM grid rows (paper silent; 10x10 as in Fig 5)");
+  t.integer("model.smm_rows", &P::smm_rows, 10, Bounds::at_least(1), "units",
+            "SMM grid rows (paper silent; 10x10 as in Fig 5)");
   t.integer("model.smm_cols", &P::smm_cols, 10, Bounds::at_least(1), "units", "SMM grid columns");
   t.integer("model.smm_history", &P::smm_history, 10, Bounds::at_least(1), "steps",
             "length of the angular velocity vector ([S]: 10-dimensional)");
@@ -172,8 +177,7 @@ ParamTable<SmmParams> build() {
   t.real("model.som_rate_final", &P::som_rate_final, 0.01, Bounds::closed(0, 1), "1/step",
          "final Kohonen rate: stays > 0 so the map can restructure (paper: new pegs -> new mapping)");
   t.real("model.som_radius", &P::som_radius, 3.0, Bounds::above(0), "grid units", "initial neighbourhood sd");
-  t.real("model.som_radius_final", &P::som_radius_final, 0.7, Bounds::above(0), "grid units",
-         "final neighbourhood sd");
+  t.real("model.som_radius_final", &P::som_radius_final, 0.7, Bounds::above(0), "grid units", "final neighbourhood sd");
   t.real("model.som_decay_steps", &P::som_decay_steps, 2000, Bounds::above(0), "learning steps",
          "exponential time constant of rate and radius schedules (about 50 circled pegs)");
   t.real("model.trace_rate", &P::trace_rate, 0.2, Bounds::closed(0, 1), "1/step",

@@ -20,64 +20,65 @@ struct SmmParams {
   double forward_speed = 0;  // m/s
 
   // avoid obstacle (reflex part)
-  double avoid_gain = 0;            // m/s per unit proximity difference
-  double avoid_brake = 0;           // m/s per unit frontal proximity
-  double avoid_head_on_gain = 0;    // m/s per unit frontal proximity (turn when head on)
-  double avoid_lateral_weight = 0;  // 1, weight of sensors 0 / 5
-  double avoid_diagonal_weight = 0; // 1, weight of sensors 1 / 4
-  double avoid_tie_bias = 0;        // 1, preferred turn when head on (+ = left)
-  double avoid_tie_width = 0;       // 1, proximity difference that decides the head-on turn
+  double avoid_gain = 0;             // m/s per unit proximity difference
+  double avoid_brake = 0;            // m/s per unit frontal proximity
+  double avoid_head_on_gain = 0;     // m/s per unit frontal proximity (turn when head on)
+  double avoid_lateral_weight = 0;   // 1, weight of sensors 0 / 5
+  double avoid_diagonal_weight = 0;  // 1, weight of sensors 1 / 4
+  double avoid_tie_bias = 0;         // 1, preferred turn when head on (+ = left)
+  double avoid_tie_width = 0;        // 1, proximity difference that decides the head-on turn
 
   // turn towards object
-  double turn_gain = 0;          // m/s per unit setpoint error
-  double turn_setpoint = 0;      // fraction of 1023 the lateral sensor is held at
-  double turn_on_threshold = 0;  // fraction of 1023: lateral sensor "on"
-  double turn_on_width = 0;      // fraction of 1023: softness of "on"
-  double turn_memory = 0;        // 1/step retention of the contact trace
-  double turn_slowdown = 0;      // m/s taken off both wheels while in contact
-  double turn_reference = 0;     // m/s: turn output that counts as activity 1 (bias to Q)
+  double turn_gain = 0;             // m/s per unit setpoint error
+  double turn_setpoint = 0;         // fraction of 1023 the lateral sensor is held at
+  double turn_on_threshold = 0;     // fraction of 1023: lateral sensor "on"
+  double turn_on_width = 0;         // fraction of 1023: softness of "on"
+  double turn_memory = 0;           // 1/step retention of the contact trace
+  double turn_slowdown = 0;         // m/s taken off both wheels while in contact
+  double turn_reference = 0;        // m/s: turn output that counts as activity 1 (bias to Q)
   double turn_persistence_tau = 0;  // s: low-pass of the turn output before it feeds Q
 
   // grasp: internal quantity Q
-  double q_threshold = 0;     // 1
-  double q_width = 0;         // 1, softness of the threshold
-  double q_tau = 0;           // s, leak time constant of Q
-  double bias_rate = 0;       // 1/s per unit turn-towards activity (designer's bias)
-  double smm_q_gain = 0;      // 1/s per unit of sum_j w_j a_j
+  double q_threshold = 0;         // 1
+  double q_width = 0;             // 1, softness of the threshold
+  double q_tau = 0;               // s, leak time constant of Q
+  double bias_rate = 0;           // 1/s per unit turn-towards activity (designer's bias)
+  double smm_q_gain = 0;          // 1/s per unit of sum_j w_j a_j
   double leave_q_inhibition = 0;  // 1/s per unit of the avoid drive L
-  double grasp_brake = 0;     // 1, fraction of locomotion inhibited at g = 1 before the program runs
+  double grasp_brake = 0;         // 1, fraction of locomotion inhibited at g = 1 before the program runs
 
   // grasp: motor program (sensor-driven reflex chain)
-  double arm_up = 0;            // raw 0..255, travel / carry position
-  double arm_down = 0;          // raw 0..255, lowered in front
-  double arm_tolerance = 0;     // raw
-  double gripper_closed = 0;    // raw 0..255
-  double barrier_threshold = 0; // raw 0..255
-  double orient_speed = 0;      // m/s per rad of object bearing
-  double centre_min = 0;        // fraction of 1023: both front sensors see the object
-  double approach_min = 0;      // fraction of 1023: farther than this the robot edges closer before lowering
-  double approach_max = 0;      // fraction of 1023: closer than this the robot backs off before lowering
-  double centre_tolerance = 0;  // 1: |x2 - x3| / (x2 + x3) counted as centred
-  double creep_speed = 0;       // m/s
-  int orient_max_steps = 0;     // steps
-  int lower_max_steps = 0;      // steps
-  int creep_max_steps = 0;      // steps
-  int close_steps = 0;          // steps
-  int lift_steps = 0;           // steps
-  int release_steps = 0;        // steps
+  double arm_up = 0;             // raw 0..255, travel / carry position
+  double arm_down = 0;           // raw 0..255, lowered in front
+  double arm_tolerance = 0;      // raw
+  double gripper_closed = 0;     // raw 0..255
+  double barrier_threshold = 0;  // raw 0..255
+  double orient_speed = 0;       // m/s per rad of object bearing
+  double centre_min = 0;         // fraction of 1023: both front sensors see the object
+  double approach_min = 0;       // fraction of 1023: farther than this the robot edges closer before lowering
+  double approach_max = 0;       // fraction of 1023: closer than this the robot backs off before lowering
+  double centre_tolerance = 0;   // 1: |x2 - x3| / (x2 + x3) counted as centred
+  double creep_speed = 0;        // m/s
+  int orient_max_steps = 0;      // steps
+  int lower_max_steps = 0;       // steps
+  int creep_max_steps = 0;       // steps
+  int close_steps = 0;           // steps
+  int lift_steps = 0;            // steps
+  int release_steps = 0;         // steps
 
   // value systems
   double weight_threshold = 0;  // raw 0..255
   double weight_width = 0;      // raw
   double fail_value_gain = 0;   // 1, value of a failed lift for the avoid association
+  double value_memory = 0;      // 1/step retention of both value signals
 
   // avoid drive L (learned part of avoid obstacle)
-  double leave_tau = 0;         // s
-  double leave_fail_drive = 0;  // 1/s while a lift fails
-  double smm_leave_gain = 0;    // 1/s per unit of sum_j u_j a_j
-  double assoc_competition = 0; // 1: how much each association subtracts from the other
-  double leave_turn_gain = 0;   // m/s per unit L
-  double leave_forward_gain = 0; // m/s per unit L
+  double leave_tau = 0;           // s
+  double leave_fail_drive = 0;    // 1/s while a lift fails
+  double smm_leave_gain = 0;      // 1/s per unit of sum_j u_j a_j
+  double assoc_competition = 0;   // 1: how much each association subtracts from the other
+  double leave_turn_gain = 0;     // m/s per unit L
+  double leave_forward_gain = 0;  // m/s per unit L
 
   // bring to nest
   double nest_gain = 0;           // m/s per unit light difference

@@ -35,7 +35,8 @@ bench: build
 # regenerate the golden files under tests/golden/ and show what changed
 golden: build
 	scripts/update-golden.sh $(BIN)
-	git --no-pager diff --stat -- tests/golden
+	scripts/update-report-fixtures.sh $(BIN)
+	git --no-pager diff --stat -- tests/golden tests/report
 
 docs: build
 	$(BIN) validate --reference > docs/PARAMETERS.md

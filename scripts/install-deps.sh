@@ -8,6 +8,7 @@ packages=(
   libnlopt-cxx-dev libtomlplusplus-dev libcli11-dev libfmt-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
   slurm-wlm munge  # for the Slurm array test (tests/batch/slurm.sh)
+  file  # the report test checks image sizes
 )
 missing=()
 for p in "${packages[@]}"; do

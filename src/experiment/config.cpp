@@ -196,6 +196,33 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
                         fmt::format("\"{}\" is not an object kind (allowed: one of: {})", e.run.stop_kind,
                                     kind_names)});
 
+  // relations each module checks itself (messages name their keys)
+  if (problems.empty()) {
+    auto add_lines = [&](const std::string& text) {
+      std::size_t pos = 0;
+      while (pos < text.size()) {
+        auto end = text.find_first_of("\n;", pos);
+        if (end == std::string::npos) end = text.size();
+        std::string line = text.substr(pos, end - pos);
+        while (!line.empty() && line.front() == ' ') line.erase(0, 1);
+        if (!line.empty()) problems.push_back(bad_input(e.source, line).problems().front());
+        pos = end + 1;
+      }
+    };
+    try {
+      world::validate(e.world, e.objects);
+    } catch (const std::invalid_argument& ex) {
+      add_lines(ex.what());
+    }
+    if (e.run.model == "smm")
+      add_lines(smm::validate(e.smm));
+    else
+      try {
+        reentrant::ReentrantModel check(e.reentrant, 0);
+      } catch (const std::invalid_argument& ex) {
+        add_lines(ex.what());
+      }
+  }
   if (!problems.empty()) {
     std::stable_sort(problems.begin(), problems.end(), before);
     throw BadInput(problems);

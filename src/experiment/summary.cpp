@@ -5,29 +5,12 @@
 
 #include <cmath>
 
+#include "core/stats.h"
 #include "output/files.h"
 
 namespace categorize::experiment {
 
 namespace {
-
-struct MeanSd {
-  double mean = 0, sd = 0;
-  int n = 0;
-};
-MeanSd mean_sd(const std::vector<double>& x) {
-  MeanSd m;
-  m.n = static_cast<int>(x.size());
-  if (x.empty()) return m;
-  for (double v : x) m.mean += v;
-  m.mean /= m.n;
-  if (m.n > 1) {
-    double s = 0;
-    for (double v : x) s += (v - m.mean) * (v - m.mean);
-    m.sd = std::sqrt(s / (m.n - 1));
-  }
-  return m;
-}
 
 bool gripped(const Encounter& x) { return x.outcome == "explored" || x.outcome == "collected" || x.outcome == "grasped"; }
 

@@ -1,6 +1,8 @@
 // src/report/claims.cpp
 #include "report/claims.h"
 
+#include "core/stats.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,26 +13,13 @@ namespace categorize::report {
 
 namespace {
 
-struct Stat {
-  double mean = 0, sd = 0;
-  int n = 0;
+// mean (sd), n with the given digits
+struct Stat : MeanSd {
   std::string text(int digits = 2) const {
     return fmt::format("{:.{}f} ({:.{}f}), n={}", mean, digits, sd, digits, n);
   }
 };
-Stat stat(const std::vector<double>& x) {
-  Stat s;
-  s.n = static_cast<int>(x.size());
-  if (x.empty()) return s;
-  for (double v : x) s.mean += v;
-  s.mean /= s.n;
-  if (s.n > 1) {
-    double q = 0;
-    for (double v : x) q += (v - s.mean) * (v - s.mean);
-    s.sd = std::sqrt(q / (s.n - 1));
-  }
-  return s;
-}
+Stat stat(const std::vector<double>& x) { return {mean_sd(x)}; }
 
 bool gripped(const std::string& outcome) { return outcome == "explored" || outcome == "collected"; }
 

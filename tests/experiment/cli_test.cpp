@@ -164,3 +164,29 @@ TEST_F(Cli, ValidateOfTheShippedExperiments) {
     EXPECT_EQ(r.code, 0) << name << ": " << r.out;
   }
 }
+
+TEST_F(Cli, AnUnwritableOutputFolderIsReportedBeforeAnyTrial) {
+  std::ofstream("x.toml") << "";
+  std::ofstream("blocker") << "a file, not a folder\n";
+  const auto r = run("run x.toml --out blocker/run");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("blocker/run: cannot create the run folder (", 0), 0u) << r.out;
+  expect_untouched();
+}
+
+TEST_F(Cli, ABadShardIsBadInput) {
+  std::ofstream("x.toml") << "";
+  const auto r = run("run x.toml --shard 3/3 --out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "--shard: \"3/3\" is not K/N with 0 <= K < N (e.g. --shard 0/4)\n");
+  expect_untouched();
+}
+
+TEST_F(Cli, ReportOfAnIncompleteRunFolderNamesTheMissingFile) {
+  fs::create_directories("half");
+  std::ofstream("half/config.toml") << "";
+  const auto r = run("report half");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "half/manifest.json: missing: half is not a finished run folder (run `categorize run` to "
+                   "completion first)\n");
+}

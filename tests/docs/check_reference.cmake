@@ -1,0 +1,8 @@
+execute_process(COMMAND ${BIN} validate --reference OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "categorize validate --reference failed (${rc})")
+endif()
+file(READ ${DOC} committed)
+if(NOT generated STREQUAL committed)
+  message(FATAL_ERROR "docs/PARAMETERS.md is out of date with the parameter tables: run `make docs` and commit it")
+endif()

@@ -1,0 +1,10 @@
+# golden runs: each CASE/experiment.toml is run and every file of CASE/expected/ compared byte
+# for byte (regenerate with `make golden`, then review `git diff tests/golden`)
+file(GLOB cases LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(case ${cases})
+  if(EXISTS ${case}/experiment.toml)
+    get_filename_component(name ${case} NAME)
+    add_test(NAME golden.${name} COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-golden.sh $<TARGET_FILE:categorize> ${case})
+    set_tests_properties(golden.${name} PROPERTIES LABELS "golden")
+  endif()
+endforeach()

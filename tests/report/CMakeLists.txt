@@ -1,0 +1,6 @@
+# report on committed run folders (fixtures): report.md byte for byte, figures valid images of
+# the expected size, a missing CSV named in the message
+foreach(m h s)
+  add_test(NAME report.fixture_${m}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report.sh $<TARGET_FILE:categorize> ${CMAKE_CURRENT_SOURCE_DIR} ${m})
+endforeach()

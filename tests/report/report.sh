@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Reports the committed fixture run folder tests/report/fixture-M and compares report.md with
+# tests/report/expected-M.md byte for byte; checks every figure; then removes a CSV and expects
+# the exact message. Regenerate the fixtures and expectations with: make golden
+set -euo pipefail
+bin=$1
+here=$2
+m=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+cp -r "$here/fixture-$m" "$tmp/run"
+"$bin" report "$tmp/run" --quiet
+diff "$here/expected-$m.md" "$tmp/run/report/report.md" || fail "report.md differs from expected-$m.md (make golden)"
+check_png() {  # file width height
+  file "$1" | grep -q "PNG image data, $2 x $3," || fail "$1 is not a $2x$3 PNG: $(file "$1")"
+}
+check_png "$tmp/run/report/fig6.png" 840 450
+if [ "$m" = h ]; then
+  check_png "$tmp/run/report/fig7.png" 800 500
+  for f in fig8 fig9 fig10 fig11; do check_png "$tmp/run/report/$f.png" 800 700; done
+  "$bin" report "$tmp/run" --format svg --quiet
+  for f in fig7 fig8 fig9 fig10 fig11; do
+    grep -q "<svg" "$tmp/run/report/$f.svg" || fail "$f.svg is not an SVG"
+  done
+  missing=sync.csv
+else
+  file "$tmp/run/report/fig5.png" | grep -q "PNG image data" || fail "fig5.png is not a PNG"
+  missing=table1.csv
+fi
+rm "$tmp/run/$missing"
+set +e
+msg=$("$bin" report "$tmp/run" 2>&1)
+code=$?
+set -e
+[ $code -eq 2 ] || fail "a missing $missing should exit 2, got $code"
+[ "$msg" = "$tmp/run/$missing: missing: $tmp/run is not a finished run folder (run \`categorize run\` to completion first)" ] ||
+  fail "message: $msg"
+echo "report $m: report.md as expected, figures valid, missing $missing named"

@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     ++per_kind_count[s.kind];
     const auto& q = m.probe();
     std::printf(
-        "%6ld %-10s #%2d %-9s len %4ld mind %.3f ir %4.0f low %.2f grip %3.0f bar %3.0f va1 %+.2f/%+.2f va2i %.2f va2e %.2f "
+        "%6ld %-10s #%d %-9s len %4ld mind %.3f ir %4.0f low %.2f grip %3.0f bar %3.0f va1 %+.2f/%+.2f va2i %.2f va2e %.2f "
         "ha2i %.2f ha2e %.2f fr %.2f val %.1f | app v1 %.2f v9 %.2f h1 %.2f h9 %.2f gate %.2f | hold v1 %.2f v9 %.2f h1 %.2f "
         "h9 %.2f n %d | V1i %.3f V9e %.3f H1i %.3f H9e %.3f\n",
         t, kinds[s.kind].name.c_str(), per_kind_count[s.kind], out, s.steps, s.min_d, s.max_ir, s.max_low, s.max_grip,
@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
     cur = -1;
   };
   double sum_v1h1 = 0, sum_v9h9 = 0;
+  int mismatch = 0;
   long n_sync = 0;
   for (long t = 0; t < steps; ++t) {
     const auto c = m.step(w.observation());
@@ -123,22 +124,37 @@ int main(int argc, char** argv) {
       }
       if (w.held_object() == cur || (w.object_between_fingers() == cur && o.gripper > 200)) s.gripped = true;
     }
+    if (every < 0 && t % (-every) == 0)
+      std::printf("  %6ld ir %4.0f %4.0f %4.0f %4.0f %4.0f %4.0f arm %3.0f grip %3.0f bar %3.0f fr %.2f va1 %+.2f h %.2f val %.2f cmd %+.3f %+.3f arm %3.0f grip %3.0f cur %d held %d tilt %.3f pose %.3f %.3f %.2f\n",
+                  t, o.ir[0], o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.ir[5], o.arm, o.gripper, o.barrier, q.frustration,
+                  q.va1_peak, std::max(q.h1, q.h9), q.value, c.wheel_speed[0], c.wheel_speed[1], c.arm, c.gripper, cur,
+                  w.held_object(), w.robot_tilt(), pose.x, pose.y, pose.heading);
     if (every > 0 && t % every == 0)
       std::printf("  %6ld pose %.3f %.3f %.2f ir %4.0f %4.0f %4.0f %4.0f arm %3.0f grip %3.0f bar %3.0f cond %3.0f | tex %.2f "
                   "gate %.2f v1 %.2f v9 %.2f h1 %.2f h9 %.2f va1 %+.2f va2i %.2f ha2i %.2f front %.2f fr %.2f val %.2f | cmd "
-                  "%.3f %.3f arm %.0f grip %.0f eye %d %d cur %d\n",
+                  "%.3f %.3f meas %.3f %.3f arm %.0f grip %.0f eye %d %d cur %d held %d btw %d z %.4f\n",
                   t, pose.x, pose.y, pose.heading, o.ir[1], o.ir[2], o.ir[3], o.ir[4], o.arm, o.gripper, o.barrier,
                   o.conductivity, q.texture, q.fovea_gate, q.v1, q.v9, q.h1, q.h9, q.va1_peak, q.va2_inh, q.ha2_inh,
-                  q.ha1_front, q.frustration, q.value, c.wheel_speed[0], c.wheel_speed[1], c.arm, c.gripper, c.eye[0],
-                  c.eye[1], cur);
+                  q.ha1_front, q.frustration, q.value, c.wheel_speed[0], c.wheel_speed[1], o.wheel_speed[0], o.wheel_speed[1], c.arm, c.gripper, c.eye[0],
+                  c.eye[1], cur, w.held_object(), w.object_between_fingers(), w.held_object() >= 0 ? w.objects()[w.held_object()].z : 0.0);
     if (w.held_object() >= 0 && w.held_object_lifted()) {
-      if (cur == w.held_object()) s.collected = true, s.gripped = true;
+      // as the harness: the encounter under way ends "collected", whichever object was lifted
+      if (cur >= 0 && cur != w.held_object()) {
+        ++mismatch;
+        const auto& a = w.objects()[cur];
+        const auto& b = w.objects()[w.held_object()];
+        std::printf("  mismatch at %ld: encounter object %d (%s, %.3f m from the robot) but lifted %d (%s), %.3f m apart; encounter began at %ld\n",
+                    t, cur, kinds[a.kind].name.c_str(), std::hypot(a.x - pose.x, a.y - pose.y), w.held_object(),
+                    kinds[b.kind].name.c_str(), std::hypot(a.x - b.x, a.y - b.y), s.start);
+      }
+      if (cur >= 0) s.collected = true, s.gripped = true;
       w.take_held_object();
-      if (cur >= 0 && s.collected) close(t);
+      if (cur >= 0) close(t);
     }
     if (per_kind_count[1] >= 40) break;
   }
   const auto& q = m.probe();
+  std::printf("collected while another object's encounter was under way: %d\n", mismatch);
   std::printf("mean v1h1 %.4f v9h9 %.4f | V1H1 %.4f V9H9 %.4f V1H9 %.4f V9H1 %.4f H1V1 %.4f H9V9 %.4f H1V9 %.4f H9V1 %.4f\n",
               sum_v1h1 / n_sync, sum_v9h9 / n_sync, q.V1H1, q.V9H9, q.V1H9, q.V9H1, q.H1V1, q.H9V9, q.H1V9, q.H9V1);
   return 0;

@@ -44,8 +44,8 @@ const ParamTable<RunParams>& run_param_table() {
               "the encounter ends when the object's centre is this far from the robot's centre "
               "(hysteresis above attend_distance, so jitter does not split an encounter)")
         .boolean("experiment.same_layout", &RunParams::same_layout, false,
-                 "every trial uses trial 0's world seed (object layout, start pose, sensor noise stream); trials "
-                 "then differ by the model's seed only. [S] ran its 50 trials in one identical layout")
+                 "every trial places objects, start pose and respawns from trial 0's seed (sensor noise and the "
+                 "model still follow the trial's own seed). [S] ran its 50 trials in one identical layout")
         .integer("experiment.measure_encounters", &RunParams::measure_encounters, 20, Bounds::closed(1, 100000), "1",
                  "smm: encounters of each kind measured before learning (learning off) and after learning "
                  "([S] Table 1: 20 pegs of each type)")

@@ -63,17 +63,21 @@ class EncounterBook {
       }
       if (current_ >= 0) circling_ = 0, gripped_ = collected_ = false;
     }
-    if (current_ >= 0 && (w_.held_object() == current_ ||
-                          (w_.object_between_fingers() == current_ && w_.observation().gripper > 200)))
-      gripped_ = true;
+    // the object the gripper closed on is the one attended to: if it is another than the open
+    // encounter's (the robot left A, still within leave_distance, and grasped B), A ends here
+    // and B's encounter starts, so the grip is credited to the object actually gripped
+    int gripping = w_.held_object();
+    if (gripping < 0 && w_.observation().gripper > 200) gripping = w_.object_between_fingers();
+    if (gripping >= 0 && gripping != current_) {
+      if (current_ >= 0) close();
+      current_ = gripping, circling_ = 0, gripped_ = collected_ = false;
+    }
+    if (current_ >= 0 && gripping == current_) gripped_ = true;
     return current_;
   }
   void collected() {
     collected_ = true;
     close();
-  }
-  void finish() {
-    if (current_ >= 0) close();
   }
   const std::vector<Encounter>& encounters() const { return done_; }
   int count_of(const std::string& kind) const {
@@ -136,7 +140,9 @@ std::string weight_row(std::int64_t trial, long step, int explored, const reentr
 }
 
 void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
-  world::World w(e.world, e.objects, r.seed);
+  const std::uint64_t layout_seed =
+      e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
+  world::World w(e.world, e.objects, r.seed, layout_seed);
   write_layout(w, r);
   reentrant::ReentrantModel model(e.reentrant, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"collected", "explored", "ignored"});
@@ -145,7 +151,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
   std::string& weights = r.tables["weights.csv"];
   std::deque<double> v1h1, v9h9, ha2, va2;
   int explored = 0;
-  long step = 0;
+  long step = 0, last_weight_step = 0;
   weights += weight_row(r.index, 0, 0, model.probe());
   for (; step < e.run.max_steps; ++step) {
     if (stop.load(std::memory_order_relaxed)) throw std::runtime_error("interrupted");
@@ -167,7 +173,10 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
     }
     if (book.encounters().size() > before) {
       const auto& last = book.encounters().back();
-      if (last.outcome != "ignored") weights += weight_row(r.index, step + 1, ++explored, p);
+      if (last.outcome != "ignored") {
+        weights += weight_row(r.index, step + 1, ++explored, p);
+        last_weight_step = step + 1;
+      }
     }
     // synchronisation ([H] Figs 8, 9): products of mean area activities, sliding correlations
     auto push = [&](std::deque<double>& q, double x) {
@@ -185,11 +194,11 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
       break;
     }
   }
-  book.finish();
+  // an encounter still open when the trial ends is unfinished: it has no outcome and is dropped
   r.steps = step;
   if (r.status == "ok" && book.count_of(e.run.stop_kind) < e.run.stop_encounters)
     r.status = "failed", r.reason = fmt::format("step cap {} reached", e.run.max_steps);
-  weights += weight_row(r.index, step, explored, model.probe());
+  if (step != last_weight_step) weights += weight_row(r.index, step, explored, model.probe());
   r.encounters = book.encounters();
 }
 
@@ -197,9 +206,9 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
 // [S] protocol: before (learning off) until `measure_encounters` of each kind, a learning phase
 // of `learning_encounters`, then after (learning on) until `measure_encounters` of each kind.
 void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
-  const std::uint64_t world_seed =
+  const std::uint64_t layout_seed =
       e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
-  world::World w(e.world, e.objects, world_seed);
+  world::World w(e.world, e.objects, r.seed, layout_seed);
   write_layout(w, r);
   smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"grasped", "grasped", "left"});
@@ -261,8 +270,7 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
       std::fill(measured.begin(), measured.end(), 0);
     }
   }
-  book.finish();
-  r.steps = step;
+  r.steps = step;  // an encounter still open now is unfinished and dropped
   if (r.status == "ok" && phase < 3)
     r.status = "failed", r.reason = fmt::format("step cap {} reached in the {} phase", e.run.max_steps,
                                                 phase_names[std::min(phase, 2)]);

@@ -163,9 +163,11 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
   const char* paper_ga[] = {"1.6 (0.8)", "19.2 (0.5)"};
   const char* paper_sb[] = {"41.3 (2.5)", "39.1 (2.0)"};
   const char* paper_sa[] = {"14.6 (1.6)", "12.3 (2.5)"};
+  const auto measured = run.experiment.run.measure_encounters;  // [S]: 20 pegs of each kind
   for (int k = 0; k < 2; ++k)
-    out.push_back({"Table 1", fmt::format("{} pegs grasped before learning >= 15 of 20", pegs[k]), paper_gb[k],
-                   gb[k].text(1), gb[k].n > 0 && gb[k].mean >= 15});
+    out.push_back({"Table 1",
+                   fmt::format("{} pegs grasped before learning >= 75 % of the {} measured", pegs[k], measured),
+                   paper_gb[k], gb[k].text(1), gb[k].n > 0 && gb[k].mean >= 0.75 * static_cast<double>(measured)});
   for (int k = 0; k < 2; ++k)
     out.push_back({"Table 1", fmt::format("steps around {} pegs after <= half of before", pegs[k]),
                    fmt::format("{} -> {}", paper_sb[k], paper_sa[k]),
@@ -176,21 +178,23 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
                  fmt::format("{:.1f} -> {}", gb[1].mean, ga[1].text(1)),
                  ga[1].n > 0 && ga[1].mean >= 0.85 * gb[1].mean});
 
-  // Fig 5: overlap of the SMM winners of small and large pegs (Jaccard index of the units that win
-  // at least 5 % of a kind's encounters), before vs after
+  // Fig 5: overlap of the SMM winners of small and large pegs, per trial (each trial's map is its
+  // own random map): the Jaccard index of the units that win at least 5 % of a kind's measured
+  // encounters, before vs after; mean over trials
   const auto& smm = run.table("smm.csv");
-  const int first_unit = smm.column("u0");
-  auto overlap = [&](const std::string& phase) {
+  const int first_unit = smm.column("u0"), c_trial = smm.column("trial"), c_phase = smm.column("phase"),
+            c_kind = smm.column("kind");
+  auto overlap = [&](long trial, const std::string& phase) {
     std::map<std::string, std::map<int, int>> wins;
     std::map<std::string, int> total;
     for (const auto& row : smm.rows) {
-      if (row[smm.column("phase")] != phase) continue;
+      if (std::stol(row[c_trial]) != trial || row[c_phase] != phase) continue;
       int best = 0;
       double best_a = -1;
       for (std::size_t u = first_unit; u < row.size(); ++u)
         if (std::stod(row[u]) > best_a) best_a = std::stod(row[u]), best = static_cast<int>(u) - first_unit;
-      ++wins[row[smm.column("kind")]][best];
-      ++total[row[smm.column("kind")]];
+      ++wins[row[c_kind]][best];
+      ++total[row[c_kind]];
     }
     auto set_of = [&](const std::string& k) {
       std::vector<int> s;
@@ -204,10 +208,13 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(either));
     return either.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(either.size());
   };
-  const double before = overlap("before"), after = overlap("after");
+  std::vector<double> before, after;
+  for (const auto trial : run.trial_ids()) before.push_back(overlap(trial, "before")), after.push_back(overlap(trial, "after"));
+  const auto sb5 = stat(before), sa5 = stat(after);
   out.push_back({"Fig 5", "SMM winners of small and large pegs overlap before (Jaccard >= 0.3) and little after (<= 0.15)",
-                 "indistinguishable -> four distinct clusters", fmt::format("{:.2f} -> {:.2f}", before, after),
-                 before >= 0.3 && after <= 0.15});
+                 "indistinguishable -> four distinct clusters",
+                 fmt::format("{:.2f} -> {:.2f}, n={}", sb5.mean, sa5.mean, sa5.n),
+                 sa5.n > 0 && sb5.mean >= 0.3 && sa5.mean <= 0.15});
 }
 
 }  // namespace

@@ -154,7 +154,9 @@ const ParamTable<WorldParams>& world_param_table() {
         .real("sensors.ir_exponent", &P::ir_exponent, 2.0, Bounds::closed(0.5, 5), "1",
               "reading 1023 (1 - d/range)^e: steep near the body like reflected IR")
         .real("sensors.ir_cone", &P::ir_cone, 0.35, Bounds::closed(0, 1.2), "rad",
-              "half-angle of the emitter cone (5 beams); a 1.5 cm peg between two sensors is still seen")
+              "half-power angle of the IR cone: 17 beams over +-2 ir_cone with Gaussian sensitivity "
+              "2^-(angle/ir_cone)^2 (1/2 at ir_cone; the old 5 beams' weights are its samples): smooth "
+              "for an object drifting across the cone, no blind spot for a 1.5 cm peg beside the body")
         .real("sensors.ir_noise_sd", &P::ir_noise_sd, 10, Bounds::closed(0, 300), "raw",
               "Khepera IR readings jitter by ~1 %; noise only in range so 0 still means nothing")
         .real("sensors.ambient_base", &P::ambient_base, 20, Bounds::closed(0, 1023), "raw", "room darkness")

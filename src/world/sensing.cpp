@@ -39,15 +39,27 @@ double ray_walls(double ox, double oy, double dx, double dy, double size) {
 
 void read_ir(const WorldParams& p, const Scene& s, double x, double y, double heading, double body_radius,
              Rng& noise, IrResult& out) {
-  static constexpr double kBeamOffset[5] = {-1, -0.5, 0, 0.5, 1};
-  static constexpr double kBeamWeight[5] = {0.5, 0.8, 1, 0.8, 0.5};
+  // kIrBeams beams evenly over +-2 ir_cone with a Gaussian angular sensitivity that is 1/2 at
+  // +-ir_cone (the old 5-beam model's weights 0.5, 0.8, 1 at 0, +-cone/2, +-cone are its samples):
+  // a continuous cone, so a small object drifting across it changes the reading smoothly instead of
+  // jumping between beam weights, and one touching the body between two sensors is still seen.
+  constexpr int kIrBeams = 17;
+  constexpr double kExtent = 2.0;  // beams cover +- kExtent * ir_cone
+  static const auto weights = [] {
+    std::array<double, kIrBeams> w{};
+    for (int k = 0; k < kIrBeams; ++k) {
+      const double u = kExtent * (2.0 * k / (kIrBeams - 1) - 1.0);  // offset in units of ir_cone
+      w[k] = std::exp2(-u * u);                                     // 1/2 at u = +-1
+    }
+    return w;
+  }();
   const double start = body_radius + 0.0005;  // a hair outside the body
   for (int i = 0; i < robot::kIrCount; ++i) {
     const double a = heading + kSensorAngles[i];
     const double ox = x + start * std::cos(a), oy = y + start * std::sin(a);
     double best = 0;
-    for (int k = 0; k < 5; ++k) {
-      const double b = a + kBeamOffset[k] * p.ir_cone;
+    for (int k = 0; k < kIrBeams; ++k) {
+      const double b = a + kExtent * (2.0 * k / (kIrBeams - 1) - 1.0) * p.ir_cone;
       const double dx = std::cos(b), dy = std::sin(b);
       double d = ray_walls(ox, oy, dx, dy, s.size);
       for (int j = 0; j < s.count; ++j) {
@@ -59,8 +71,9 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
         const double t = ray_circle(ox, oy, dx, dy, o.x, o.y, o.r);
         if (t >= 0 && t < d) d = t;
       }
-      if (k == 2) out.beam[i] = {ox, oy, ox + std::min(d, p.ir_range) * dx, oy + std::min(d, p.ir_range) * dy};
-      if (d < p.ir_range) best = std::max(best, kBeamWeight[k] * std::pow(1 - d / p.ir_range, p.ir_exponent));
+      if (2 * k == kIrBeams - 1)
+        out.beam[i] = {ox, oy, ox + std::min(d, p.ir_range) * dx, oy + std::min(d, p.ir_range) * dy};
+      if (d < p.ir_range) best = std::max(best, weights[k] * std::pow(1 - d / p.ir_range, p.ir_exponent));
     }
     double r = 1023 * best;
     if (r > 0 && p.ir_noise_sd > 0) r += noise.normal(0, p.ir_noise_sd);

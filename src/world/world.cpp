@@ -140,10 +140,10 @@ struct World::Impl {
   double time = 0;
   int substeps = 1;
 
-  Impl(const WorldParams& params, std::vector<ObjectKind> k, std::uint64_t seed)
+  Impl(const WorldParams& params, std::vector<ObjectKind> k, std::uint64_t seed, std::uint64_t layout_seed)
       : p(params),
         kinds(std::move(k)),
-        place_rng(stream_seed(seed, kStreamPlacement)),
+        place_rng(stream_seed(layout_seed, kStreamPlacement)),
         ir_rng(stream_seed(seed, kStreamIr)),
         ambient_rng(stream_seed(seed, kStreamAmbient)),
         camera_rng(stream_seed(seed, kStreamCamera)),
@@ -736,9 +736,12 @@ struct World::Impl {
 };
 
 // ------------------------------------------------------------------ World
-World::World(const WorldParams& p, std::vector<ObjectKind> kinds, std::uint64_t seed) {
+World::World(const WorldParams& p, std::vector<ObjectKind> kinds, std::uint64_t seed)
+    : World(p, std::move(kinds), seed, seed) {}
+
+World::World(const WorldParams& p, std::vector<ObjectKind> kinds, std::uint64_t seed, std::uint64_t layout_seed) {
   validate(p, kinds);
-  impl_ = std::make_unique<Impl>(p, std::move(kinds), seed);
+  impl_ = std::make_unique<Impl>(p, std::move(kinds), seed, layout_seed);
   impl_->build();
 }
 World::~World() = default;

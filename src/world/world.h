@@ -131,6 +131,8 @@ long ode_message_count();
 class World {
  public:
   World(const WorldParams&, std::vector<ObjectKind> kinds, std::uint64_t seed);
+  // Placement (objects, start pose, respawns) from `layout_seed`, sensor noise from `seed`.
+  World(const WorldParams&, std::vector<ObjectKind> kinds, std::uint64_t seed, std::uint64_t layout_seed);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;

@@ -23,7 +23,7 @@ diff <(fingerprint "$tmp/whole") <(fingerprint "$tmp/killed") || fail "resumed r
 # another configuration over the same folder: refused, exit 2, nothing changed
 before=$(fingerprint "$tmp/killed")
 set +e
-msg=$("$bin" run "$here/short.toml" "${longer[@]}" --set model.beta=0.6 --out "$tmp/killed" --quiet 2>&1)
+msg=$("$bin" run "$here/short.toml" "${longer[@]}" --set encounter.leave_distance=0.15 --out "$tmp/killed" --quiet 2>&1)
 code=$?
 set -e
 [ $code -eq 2 ] || fail "a changed configuration should exit 2, got $code"

@@ -15,7 +15,7 @@ set +e
 msg=$("$bin" merge "$tmp/m" "$tmp/s0" "$tmp/s1" "$tmp/s2" "$tmp/s0" 2>&1); code=$?
 set -e
 [ $code -eq 2 ] || fail "merge with a duplicated shard should exit 2, got $code"
-"$bin" run "$here/short.toml" --shard 2/3 --set model.beta=0.6 --out "$tmp/other" --quiet >/dev/null
+"$bin" run "$here/short.toml" --shard 2/3 --set encounter.leave_distance=0.15 --out "$tmp/other" --quiet >/dev/null
 set +e
 msg=$("$bin" merge "$tmp/m" "$tmp/s0" "$tmp/s1" "$tmp/other" 2>&1); code=$?
 set -e

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -249,10 +250,46 @@ TEST(Reflexes, EmptyGraspAtAWallEndsInBackingOff) {
   bool backed = false;
   for (int t = 0; t < 60; ++t) {
     c = m.step(o);
-    o.arm = c.arm, o.gripper = c.gripper;
+    // the wall stops the lowering arm (measured in the world: stalled at raw ~147 with the body
+    // ~40 mm from the wall); the fingers close on nothing
+    o.arm = std::min(c.arm, 147.0), o.gripper = c.gripper;
     backed |= c.wheel_speed[0] + c.wheel_speed[1] < -0.02 && c.arm < p.arm_up + 1;
   }
   EXPECT_TRUE(backed);
+}
+
+TEST(Reflexes, EmptyGraspNeedsAGraspThatFoundNothing) {
+  const ReentrantParams p = quiet();
+  // a normal grasp: the arm comes down over the object, the barrier sees it, the fingers stop on
+  // it; then the object is taken out of the closed gripper (as the harness does): no empty grasp
+  ReentrantModel m(p, 1);
+  robot::Observation o = empty_scene();
+  o.ir[2] = o.ir[3] = 600;
+  robot::Command c;
+  for (int t = 0; t < 30; ++t) {
+    c = m.step(o);
+    o.arm = c.arm;
+    o.barrier = o.arm > p.arm_up + 0.8 * (p.arm_down - p.arm_up) ? 255 : 0;
+    o.gripper = std::min(c.gripper, 176.0);  // fingers stopped by a 1.5 cm peg
+    EXPECT_LT(m.probe().frustration, p.frustration_threshold) << t;
+  }
+  o.barrier = 0, o.ir[2] = o.ir[3] = 0;  // taken out: gripper still closed, arm still low
+  for (int t = 0; t < 10; ++t) {
+    c = m.step(o);
+    o.arm = c.arm, o.gripper = c.gripper;
+    EXPECT_LT(m.probe().frustration, p.frustration_threshold) << t;
+  }
+  // a missed object: the arm comes down, the fingers close on nothing -> the loop breaks
+  ReentrantModel miss(p, 1);
+  robot::Observation q = empty_scene();
+  q.ir[2] = q.ir[3] = 600;
+  bool broke = false;
+  for (int t = 0; t < 40 && !broke; ++t) {
+    c = miss.step(q);
+    q.arm = c.arm, q.gripper = c.gripper;
+    broke = miss.probe().frustration > p.frustration_threshold;
+  }
+  EXPECT_TRUE(broke);
 }
 
 TEST(Learning, OnlyWithValueAndSwitchable) {

@@ -60,6 +60,8 @@ int main(int argc, char** argv) {
         long n = 0;
         int first_grasp = -1, on = 0, contact_breaks = 0;
         bool was = false;
+        std::string phases;
+        int last_phase = 0;
         for (int t = 0; t < steps; ++t) {
           const robot::Observation& o = w.observation();
           const robot::Command c = m.step(o);
@@ -79,6 +81,7 @@ int main(int argc, char** argv) {
           was = pr.circling;
           if (std::max(o.ir[side > 0 ? 0 : 5], o.ir[side > 0 ? 1 : 4]) > 20) ++on;
           if (first_grasp < 0 && pr.phase != 0) first_grasp = t;
+          if (pr.phase != last_phase) { if (phases.size() < 60) phases += std::to_string(pr.phase); last_phase = pr.phase; }
           if (trace && kind == trace_kind && side == trace_side && seed == 7) {
             const auto pose = w.robot_pose();
             std::printf("t %3d ir %4.0f %4.0f %4.0f %4.0f %4.0f %4.0f | cL %.2f cR %.2f | om %+.4f turn %+.4f avoid %+.4f | R %.1f q %.2f ph %d\n", t,
@@ -97,7 +100,7 @@ int main(int argc, char** argv) {
                     std::sqrt(std::max(0.0, so2 / N - mo * mo)), sdo / std::max(1.0, N - 1), 1000 * mr,
                     1000 * std::sqrt(std::max(0.0, srad2 / N - mr * mr)), 0.04 / mr * 0.053);
         for (int i = 0; i < 8; ++i) std::printf(" %4.0f", ir[i] / N);
-        std::printf(" | grasp at %d\n", first_grasp);
+        std::printf(" | grasp at %d phases %s\n", first_grasp, phases.c_str());
       }
     }
   }

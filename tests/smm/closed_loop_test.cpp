@@ -80,7 +80,7 @@ void run(SmmModel& m, world::World& w, long steps, Phase& ph, bool trace) {
       ++ph.value_steps;
     }
     was_grasping = m.probe().grasping;
-    if (trace && t % 10 == 0)
+    if (trace && (t % 10 == 0 || std::getenv("SMM_CL_TRACE")[0] == '2'))
       std::printf(
           "t %ld pose %.3f %.3f %.2f ph %d q %.2f L %.2f circ %d gap %.3f k %d ir %.0f %.0f %.0f %.0f "
           "%.0f %.0f | arm %.0f grip %.0f bar %.0f wt %.0f cmd %.3f %.3f\n",

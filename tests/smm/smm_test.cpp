@@ -114,6 +114,19 @@ TEST(Processes, LateralContactIsHeldAtTheSetpoint) {
   EXPECT_EQ(turn_of(turn_towards_object(p, prox({}), c0, c1)), 0.0);
 }
 
+TEST(Processes, DiagonalWeightHoldsTheLargerOfLateralAndDiagonal) {
+  SmmParams p = defaults();
+  Proximity x{};
+  x[0] = 0.1;  // lateral below the setpoint, diagonal far above it: the peg slipped forward
+  x[1] = 0.8;
+  p.turn_diagonal_weight = 0;
+  const Wheels lateral_only = turn_towards_object(p, x, 1.0, 0.0);
+  EXPECT_GT(lateral_only.right - lateral_only.left, 0);  // turns further towards the left side
+  p.turn_diagonal_weight = 1;
+  const Wheels with_diagonal = turn_towards_object(p, x, 1.0, 0.0);
+  EXPECT_LT(with_diagonal.right - with_diagonal.left, 0);  // turns away: the held reading is 0.8
+}
+
 TEST(Processes, LeaveTurnsAwayFromTheContact) {
   const SmmParams p = defaults();
   EXPECT_LT(turn_of(leave_object(p, 1.0, 1.0, 0.0)), 0.0);  // contact left -> turn right
@@ -456,6 +469,35 @@ TEST(GraspMovement, AFailedLiftLetsGoAndTeachesAvoiding) {
   ASSERT_GT(r.free_again, r.first_grasp);
   EXPECT_EQ(m.grasp_weights().maxCoeff(), 0.0f);  // no value signal: nothing grows
   EXPECT_GT(m.avoid_weights().maxCoeff(), 0.0f);
+}
+
+// DEVIATION [S] 2.3 ("if not it moves on"): after a failed lift the avoid drive L inhibits turn
+// towards object by (1 - L), so the robot leaves the peg instead of circling it again at once.
+TEST(GraspMovement, AfterAFailedLiftTheAvoidDriveInhibitsTurnTowards) {
+  for (double inhibition : {1.0, 0.0}) {
+    SmmParams p = defaults();
+    p.leave_turn_inhibition = inhibition;
+    SmmModel m(p, 2);
+    Plant plant;
+    plant.liftable = false;
+    run_plant(m, plant, 200, true);  // up to the end of the failed attempt
+    ASSERT_EQ(m.phase(), GraspPhase::free);
+    ASSERT_GT(m.probe().avoid_drive, 0.3);
+    // the lateral sensor sees the peg (plant: ir[5] = 100 while free); the turn output is the
+    // setpoint controller's times (1 - L)
+    m.step(plant.observe(m));
+    const double L = m.probe().avoid_drive;
+    const double turn = m.outputs().turn.right - m.outputs().turn.left;
+    Proximity x{};
+    x[5] = 100 / 1023.0;
+    const Wheels full = turn_towards_object(p, x, 0.0, 1.0);
+    const double full_turn = full.right - full.left;
+    ASSERT_NE(full_turn, 0.0);
+    if (inhibition > 0)
+      EXPECT_LT(std::fabs(turn), (1.0 - 0.9 * L) * std::fabs(full_turn)) << "L " << L;
+    else
+      EXPECT_NEAR(std::fabs(turn), std::fabs(full_turn), 0.05 * std::fabs(full_turn));
+  }
 }
 
 TEST(GraspMovement, LearnedAssociationShortensTheCircling) {

@@ -1,6 +1,6 @@
 // tests/smm/toy_arena.h: a kinematic stand-in for the ODE world, for the [S] model's own tests.
 // Unicycle robot (wheel base 53 mm, body radius 27.5 mm), square arena with walls, upright pegs
-// that block the robot, IR with the world's law (1023 (1 - d/range)^2 over a 5-beam cone, noise),
+// that block the robot, IR with the world's law (1023 (1 - d/range)^2 over the 17-beam Gaussian cone, noise),
 // an arm / gripper that follow their targets at bounded speed, and a "too heavy" rule by peg
 // radius (the arm stays down on a large peg). Not physics: only enough to close the loop.
 #pragma once
@@ -59,8 +59,9 @@ class Arena {
       const double a0 = heading_ + kSensorBearing[i];
       const double sx = x_ + kBody * std::cos(a0), sy = y_ + kBody * std::sin(a0);
       double best = 0;
-      for (int k = -2; k <= 2; ++k) {
-        const double ang = a0 + k * 0.15, dx = std::cos(ang), dy = std::sin(ang);
+      for (int k = -8; k <= 8; ++k) {  // the world's IR law: 17 beams over +-2 cone, 2^-(u^2)
+        const double u = k / 4.0;
+        const double ang = a0 + u * 0.35, dx = std::cos(ang), dy = std::sin(ang);
         double t = wall_distance(sx, sy, dx, dy);
         for (int j = 0; j < static_cast<int>(pegs_.size()); ++j) {
           if (j == held_ && lifted_) continue;
@@ -72,7 +73,7 @@ class Arena {
           if (tj >= 0 && tj < t) t = tj;
         }
         if (t > kRange) continue;
-        const double wk = k == 0 ? 1.0 : (std::abs(k) == 1 ? 0.8 : 0.5);
+        const double wk = std::exp2(-u * u);
         best = std::max(best, wk * std::pow(1 - t / kRange, 2.0));
       }
       o.ir[i] = best > 0 ? std::clamp(1023 * best + rng_.normal(0, 10), 0.0, 1023.0) : 0.0;

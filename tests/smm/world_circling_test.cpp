@@ -58,9 +58,11 @@ TEST(SmmWorldCircling, KeepsALateralSensorOnAndGoesRound) {
       const double gap = std::hypot(pose.x - w.objects()[0].x, pose.y - w.objects()[0].y) - 0.0275 - r;
       std::printf("%s peg on the %s: lateral on %d/%d steps, turned %.1f rad, mean omega %.4f m/s, final gap %.3f m\n",
                   kind ? "large" : "small", side > 0 ? "left " : "right", on, steps, turned, omega_sum / steps, gap);
-      // loose bounds: the world is still changing; the printed numbers are the observation
-      EXPECT_GT(on, steps / 3);
-      EXPECT_GT(side * turned, 2 * M_PI);  // at least one full turn round the peg in 40 s
+      // measured with the defaults (continuous IR cone, turn_slowdown): 400/400 lateral contact and
+      // ~4 turns for both sizes (before: the 1.5 cm peg was lost after ~20 s, 178-214/400)
+      EXPECT_GT(on, 0.85 * steps);
+      EXPECT_GT(side * turned, 2.5 * 2 * M_PI);  // at least 2.5 turns round the peg in 40 s (measured 3-4.3)
+      EXPECT_LT(gap, 0.03);                    // still beside the peg at the end
     }
   }
 }

@@ -64,6 +64,27 @@ TEST(Placement, SeededSpacedInsideWallsAwayFromRobotAndNest) {
   EXPECT_NE(a.objects()[0].x, b.objects()[0].x);
 }
 
+TEST(Placement, ALayoutSeedFixesThePlacementButNotTheNoise) {
+  WorldParams p = default_world_params();
+  p.start_random = true;
+  p.ir_noise_sd = 20;
+  World a(p, default_objects_h(), 1, 99), b(p, default_objects_h(), 2, 99);
+  for (std::size_t i = 0; i < a.objects().size(); ++i) {
+    EXPECT_EQ(a.objects()[i].x, b.objects()[i].x);
+    EXPECT_EQ(a.objects()[i].y, b.objects()[i].y);
+  }
+  EXPECT_EQ(a.robot_pose().heading, b.robot_pose().heading);
+  // the noise streams differ: a few steps driving towards the wall give different readings
+  robot::Command go;
+  go.wheel_speed = {0.05, 0.05};
+  bool differ = false;
+  for (int s = 0; s < 200 && !differ; ++s) {
+    a.step(go), b.step(go);
+    differ = a.observation().ir != b.observation().ir || a.observation().camera != b.observation().camera;
+  }
+  EXPECT_TRUE(differ);
+}
+
 TEST(Placement, TooCrowdedArenaIsReported) {
   WorldParams p = default_world_params();
   p.min_spacing = 0.3;

@@ -1,6 +1,8 @@
 // tests/world/sensing_test.cpp: IR proximity, ambient light, analytic ray casts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "support.h"
 #include "world/sensing.h"
 
@@ -64,6 +66,31 @@ TEST(Ir, RisesMonotonicallyTowardAnObject) {
   w.place_robot({0.7, 0.5 - 0.0275 - 0.0075 - 0.01, 0});
   EXPECT_GT(w.observation().ir[0], 200);
   EXPECT_EQ(w.observation().ir[5], 0);
+}
+
+// A 1.5 cm peg carried round the robot at a fixed gap, degree by degree: the best reading of sensors
+// 0-2 never drops to 0 between two sensors' axes (no blind spot) and never halves from one degree to
+// the next. The old 5-beam model (+-20 deg) read 0 over several degrees at every gap (e.g. 62-68 deg
+// at a 1 cm gap); this one dips to 24-42 raw at ~68 deg, between sensor 1 (45) and sensor 0 (90).
+TEST(Ir, SmallPegBesideTheBodyIsSeenEverywhereAndSmoothly) {
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  World w(p, {kind("peg", 1)}, 3);
+  for (double gap : {0.002, 0.01, 0.02}) {
+    double last = -1;
+    double worst_ratio = 1;
+    for (int deg = 0; deg <= 90; ++deg) {  // from the front-left (sensor 2 side) to the left (sensor 0)
+      const double a = (10 + deg * 80.0 / 90.0) * kPi / 180;
+      const double rc = 0.0275 + 0.0075 + gap;
+      w.place_object(0, 0.5 + rc * std::cos(a), 0.5 + rc * std::sin(a));
+      w.place_robot({0.5, 0.5, 0});
+      const auto& ir = w.observation().ir;
+      const double r = std::max({ir[0], ir[1], ir[2]});
+      EXPECT_GE(r, 20) << "gap " << gap << " at " << a * 180 / kPi << " deg";
+      if (last > 0) worst_ratio = std::min(worst_ratio, std::min(r, last) / std::max(r, last));
+      last = r;
+    }
+    EXPECT_GT(worst_ratio, 0.5) << "gap " << gap;  // measured 0.54-0.76 (old model: 0)
+  }
 }
 
 TEST(Ir, NoiseIsConfigurableAndOnlyInRange) {

@@ -281,7 +281,6 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   const double grip_group = ha1_.segment(kGripperGroup * kGroup, kGroup).sum();
   const double arm_group = ha1_.segment(kArmGroup * kGroup, kGroup).sum();
   const double barrier = obs.barrier / 255.0;
-  const double lowering = std::clamp((obs.arm - p_.arm_up) / (p_.arm_down - p_.arm_up), 0.0, 1.0);
   // holding: barrier on and the gripper closed to the hold level (ramp over the last 0.1)
   const double holding = barrier * std::clamp((obs.gripper / 255.0 - p_.grip_hold_level) / 0.1 + 1.0, 0.0, 1.0);
 
@@ -291,9 +290,45 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   double front_skin = 0;
   for (int s = 0; s < robot::kIrCount; ++s)
     front_skin += front_weight(kSkinSite[s]) * skin_.segment(s * 10, 10).sum() / skin_norm_;
-  const double skin_total = skin_.head(60).sum() / skin_norm_;  // summed pressure of the six front sites
+  // DEVIATION [H] (empty grasp, DEVIATION 4 in docs/model-reentrant.md): the integrator's input is
+  // what the arm-gripper's own proprioceptors report as a grasp that cannot succeed, while the
+  // barrier sees nothing: the gripper closure (0 open .. 1 at the level where the fingers stop on
+  // a peg: the fingers closed on nothing, e.g. a missed object), or the arm stalled short of the
+  // lowering the front skin contact calls for (arm_gain x front pressure, taken before any
+  // inhibition: a wall, or a peg pressed against the body, blocks it or even pushes it back behind
+  // its raised position). It used to be min(1, front skin + arm lowering) x (1 - barrier), which
+  // also integrated the ~2-3 s of every normal approach (measured 0.3..0.45 at the grasp, threshold
+  // 0.4) and the residue of earlier contacts (time constant 5 s): it broke ~40 % of all grasps
+  // before any learning (harness encounters, model.eta = 0).
+  const double arm_pos = (obs.arm - p_.arm_up) / (p_.arm_down - p_.arm_up);  // unclamped lowering
+  // (closure counts only with the arm lowered, and not while the barrier's recent trace is on: a
+  // gripper whose object was just taken out of it, as the harness does with collected objects,
+  // made no empty grasp; the trace decays like a feature-map unit, model.beta per step)
+  barrier_trace_ = std::max(barrier, p_.beta * barrier_trace_);
+  const double closure = std::clamp(obs.gripper / 255.0 / p_.grip_hold_level, 0.0, 1.0) *
+                         std::clamp(arm_pos, 0.0, 1.0) * (1 - barrier_trace_);
+  // stalled: the arm moved less than 1 % of its span in the last step (not on its way down)
+  const double stalled = std::clamp(1.0 - std::fabs(arm_pos - last_arm_pos_) / 0.01, 0.0, 1.0);
+  last_arm_pos_ = arm_pos;
+  // demand: the larger of the skin's call and the arm's own last command (efference copy); the
+  // shortfall counts as a fraction of the demand (an arm stalled half-way is as blocked as one
+  // stalled at the top)
+  const double demand = std::max(arm_command_level_, std::min(1.0, p_.arm_gain * front_skin));
+  // (or displaced beyond its own command: measured in a corner, the arm pressed to raw 255 while
+  // commanded to ~165)
+  const double arm_blocked =
+      std::clamp(std::max(demand - arm_pos, arm_pos - arm_command_level_) / std::max(demand, 0.25), 0.0, 1.0) * stalled;
+  // the fingers likewise: stalled short of their own last closing command with the arm down (a
+  // wall or a corner between them; on a held peg the barrier is on and nothing counts)
+  const double grip_pos = std::clamp(obs.gripper / 255.0, 0.0, 1.0);
+  const double grip_stalled = std::clamp(1.0 - std::fabs(grip_pos - last_grip_pos_) / 0.01, 0.0, 1.0);
+  last_grip_pos_ = grip_pos;
+  const double grip_blocked = std::clamp((grip_command_level_ - grip_pos) / std::max(grip_command_level_, 0.25), 0.0, 1.0) *
+                              grip_stalled * std::clamp(arm_pos, 0.0, 1.0);
+  // (a stalled arm counts even with something between the fingers: a held object the arm cannot
+  // lift, e.g. jammed against a wall, is let go; closure and stalled fingers need an empty barrier)
   frustration_ = p_.frustration_beta * frustration_ +
-                 p_.frustration_alpha * std::clamp(skin_total + lowering, 0.0, 1.0) * (1 - barrier);
+                 p_.frustration_alpha * std::max(arm_blocked, std::max(closure, grip_blocked) * (1 - barrier));
   wander_ = wander_decay_ * wander_ + wander_kick_ * rng_.normal();
 
   // with the arm down (exploring) the body holds still: the positive wheel drives are gated by
@@ -317,11 +352,16 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   // (barrier + closed gripper) cancels it: the arm lifts what it grasped
   // (the lift waits until the haptic feature map has responded to what is held: exploration
   // lasts until the object is "felt", about one feature-map time constant)
-  const double felt = std::clamp(haptic_feature_map_.activity().maxCoeff() / p_.felt_level, 0.0, 1.0);
+  // DEVIATION [H] (lift after "felt", DEVIATION 7): the lift starts only once the map's peak has
+  // reached model.felt_level and is complete at full activity (it used to ramp from 0, so the arm
+  // began lifting the moment anything was felt and an exploration gave learning only ~0.5 s)
+  const double felt =
+      std::clamp((haptic_feature_map_.activity().maxCoeff() - p_.felt_level) / (1.0 - p_.felt_level), 0.0, 1.0);
   const double arm_drive = p_.arm_gain * (front + arm_group) * (1 - p_.lift_gain * holding * felt);
   level_code_.encode(clamp01(arm_drive), 1.0, arm_map_);
   const double arm_level = std::clamp(level_code_.decode(arm_map_, 0.0), 0.0, 1.0);
   cmd.arm = p_.arm_up + arm_level * (p_.arm_down - p_.arm_up);
+  arm_command_level_ = arm_level;
   // gripper motor map: closing drive from the lowered arm and from what is between the fingers
   // (what is between the fingers counts once the arm is down or the object is held, so the
   // fingers close on the object only at the bottom and stay closed while the arm lifts it)
@@ -329,6 +369,7 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   level_code_.encode(clamp01(grip_drive), 1.0, gripper_map_);
   const double grip_level = std::clamp(level_code_.decode(gripper_map_, 0.0), 0.0, 1.0);
   cmd.gripper = 255.0 * grip_level;
+  grip_command_level_ = grip_level;
 
   // value map: units 0..9 holding (barrier x gripper proprioception), 10..19 conductivity
   const double cond = obs.conductivity / 255.0;

@@ -151,6 +151,11 @@ class ReentrantModel {
 
   // slow state
   double frustration_ = 0;               // empty-grasp integrator
+  double arm_command_level_ = 0;         // last arm lowering command 0..1 (efference copy)
+  double grip_command_level_ = 0;        // last gripper closing command 0..1 (efference copy)
+  double last_grip_pos_ = 0;             // last gripper reading 0..1
+  double last_arm_pos_ = 0;              // last arm reading, as a lowering (may be < 0)
+  double barrier_trace_ = 0;             // decaying trace of the optical barrier
   double wander_ = 0;                    // OU rotation bias, rad/s
   double wander_decay_ = 0, wander_kick_ = 0;
   float fovea_gate_ = 0, texture_ = 0;

@@ -109,8 +109,8 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Arm motor map drive per unit of HA1 front + arm-group activity: full lowering at the same front contact where the wheels stop (1/1.1 ~ 0.9), so the arm comes down as the robot arrives.");
     t.real("model.lift_gain", &P::lift_gain, 1.0, Bounds::at_least(0), "1",
            "How strongly holding (barrier and closed gripper) cancels the lowering drive: the arm lifts the grasped object.");
-    t.real("model.felt_level", &P::felt_level, 0.8, Bounds::open(0, 1), "activity",
-           "The lift drive scales with the haptic feature map's peak activity up to this level: the arm lifts a held object once the map has responded to it (~1 s of exploration at beta 0.85), so every exploration gives learning a comparable value-on time.");
+    t.real("model.felt_level", &P::felt_level, 0.5, Bounds::open(0, 1), "activity",
+           "The lift of a held object starts once the haptic feature map's peak activity has passed this level and is complete at full activity (1): the object is explored (held, value on) until the map has responded to it, ~1.2 s at beta 0.85, so every exploration gives learning a comparable value-on time (measured ~10 value-on steps; with the former ramp from 0 the lift began at once and gave ~4).");
     t.real("model.grip_gain", &P::grip_gain, 1.0, Bounds::at_least(0), "1",
            "Gripper motor map drive per unit of HA1 arm-group + gripper-group activity.");
     t.real("model.grip_hold_level", &P::grip_hold_level, 0.65, Bounds::open(0, 1), "gripper fraction",
@@ -121,10 +121,10 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Value units 10..19: gain on conductivity between the fingers.");
     t.real("model.frustration_beta", &P::frustration_beta, 0.98, Bounds::open(0, 1), "1",
            "Decay of the empty-grasp integrator (time constant 5 s): once triggered, the inhibition outlasts the lift by ~1 s, long enough to back out of IR range.");
-    t.real("model.frustration_alpha", &P::frustration_alpha, 0.02, Bounds::open(0, 1), "1",
-           "Attack of the empty-grasp integrator; input = min(1, summed pressure of the six front skin sites + arm lowering) x (1 - barrier): sustained contact (a wall) with nothing entering the gripper.");
+    t.real("model.frustration_alpha", &P::frustration_alpha, 0.04, Bounds::open(0, 1), "1",
+           "Attack of the empty-grasp integrator; input = max(arm stalled away from its demand, (fingers closed on nothing with the arm down, or fingers stalled short of their command) x (1 - barrier)): the proprioceptors, against the model's own last commands, report a grasp that cannot succeed (a wall, a corner, a missed object, a held object the arm cannot lift). Fixed point 2 x input (alpha / (1 - beta)): a blocked grasp (input 0.3..1) passes threshold + 1/gain, where HA1 inverts and the robot backs off; a normal approach and grasp feed it little.");
     t.real("model.frustration_threshold", &P::frustration_threshold, 0.4, Bounds::at_least(0), "1",
-           "Empty-grasp level above which it inhibits HA1 (about 2.5 s of firm contact or lowered arm with nothing between the fingers).");
+           "Empty-grasp level above which it inhibits HA1: ~1 s of fingers closed on nothing, ~2-4 s of an arm stalled at a wall.");
     t.real("model.frustration_gain", &P::frustration_gain, 8.0, Bounds::at_least(0), "1",
            "Inhibition per unit of empty-grasp level above threshold: subtracted from the HA1 gain (inverts it: gripper opens, arm lifts, the robot backs off and turns away from the contact) and multiplied into VA1 as 1 - level (silences vision without inverting it).");
     return t;

@@ -43,8 +43,12 @@ void update_contact(const SmmParams& p, const Proximity& x, double& contact_left
 
 Wheels turn_towards_object(const SmmParams& p, const Proximity& x, double contact_left, double contact_right) {
   // too far from the setpoint -> turn towards the side; too close -> away (P control)
-  const double towards_left = p.turn_gain * contact_left * (p.turn_setpoint - x[0]);
-  const double towards_right = p.turn_gain * contact_right * (p.turn_setpoint - x[5]);
+  // the held reading: the lateral sensor, or the diagonal one if it sees more (a peg that slipped
+  // forward, between the two cones, must push the robot away, not further in)
+  const double held_left = std::max(x[0], p.turn_diagonal_weight * x[1]);
+  const double held_right = std::max(x[5], p.turn_diagonal_weight * x[4]);
+  const double towards_left = p.turn_gain * contact_left * (p.turn_setpoint - held_left);
+  const double towards_right = p.turn_gain * contact_right * (p.turn_setpoint - held_right);
   Wheels o = turn_left(towards_left - towards_right);
   // moving along something: slower, so the contact is kept through the turn
   const double slow = p.turn_slowdown * std::max(contact_left, contact_right);

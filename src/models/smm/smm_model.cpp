@@ -86,7 +86,13 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
 
   // the map organizes on, and the trace holds, what the robot senses while it circles
   const bool moving_freely = phase_ == GraspPhase::free;
-  const float circling_gate = moving_freely ? static_cast<float>(contact) : 0.0f;
+  // DEVIATION (model.smm_gate_persistent_turn): the gate is also weighted by the persistent turn of
+  // turn towards object (the activity that feeds Q, from the last step), so that the map and the
+  // trace follow circling a peg, not moving along walls (whose corrections cancel) or the bumps of
+  // an approach
+  const double persistent = std::min(1.0, std::fabs(turn_persistence_) / p_.turn_reference);
+  const float circling_gate =
+      moving_freely ? static_cast<float>(contact * (p_.smm_gate_persistent_turn ? persistent : 1.0)) : 0.0f;
   if (learning_) map_.learn(input_, winner, circling_gate);
   const float follow = static_cast<float>(p_.trace_rate) * circling_gate;
   for (int j = 0; j < trace_.size(); ++j) trace_[j] += follow * (a[j] - trace_[j]);
@@ -109,6 +115,11 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   outputs_.avoid = avoid_obstacle(p_, x);
   outputs_.leave = leave_object(p_, avoid_drive_, contact_left_, contact_right_);
   outputs_.turn = turn_towards_object(p_, x, contact_left_, contact_right_);
+  {  // DEVIATION [S] 2.3: the avoid drive (moving on) inhibits turn towards object
+    const double keep = std::max(0.0, 1.0 - p_.leave_turn_inhibition * avoid_drive_);
+    outputs_.turn.left *= keep;
+    outputs_.turn.right *= keep;
+  }
   outputs_.nest = bring_to_nest(p_, light, p_.nest_base_activity + (1.0 - p_.nest_base_activity) * lifted_);
 
   // grasp quantity Q: the turn-towards activity adds to it (designer's bias), the SMM through w_j,

@@ -32,9 +32,10 @@ ParamTable<SmmParams> build() {
          "distance while moving along (the coordination the paper describes)");
   t.real("model.avoid_diagonal_weight", &P::avoid_diagonal_weight, 0.7, Bounds::closed(0, 1), "1",
          "diagonal sensors 1/4 push away more strongly than the lateral ones; front 2/3 weigh 1");
-  t.real("model.avoid_tie_bias", &P::avoid_tie_bias, 0.2, Bounds::closed(-1, 1), "1",
-         "head-on with a perfectly balanced reading the robot turns left (+); any imbalance larger "
-         "than avoid_tie_width decides instead");
+  t.real("model.avoid_tie_bias", &P::avoid_tie_bias, 1.0, Bounds::closed(-1, 1), "1",
+         "head-on with a balanced reading the robot turns left (+); an imbalance larger than "
+         "avoid_tie_width decides instead. 1 (was 0.2): with 0.2 the IR noise in a corner flipped the "
+         "turn every step and the robot stayed wedged for 40,000 steps (measured)");
   t.real("model.avoid_tie_width", &P::avoid_tie_width, 0.05, Bounds::above(0), "1",
          "proximity difference (fraction of 1023) over which the head-on turn direction changes "
          "smoothly (tanh)");
@@ -52,11 +53,18 @@ ParamTable<SmmParams> build() {
   t.real("model.turn_memory", &P::turn_memory, 0.92, Bounds::closed(0, 1), "1/step",
          "retention of the contact trace: ~1.2 s, so the robot keeps turning towards a contact it just "
          "lost (that is what makes it circle a peg instead of passing it)");
-  t.real("model.turn_slowdown", &P::turn_slowdown, 0.0, Bounds::at_least(0), "m/s",
-         "turn towards object also slows both wheels by this times the contact trace (0 = off)");
-  t.real("model.turn_reference", &P::turn_reference, 0.02, Bounds::above(0), "m/s",
+  t.real("model.turn_slowdown", &P::turn_slowdown, 0.01, Bounds::at_least(0), "m/s",
+         "turn towards object slows both wheels by this times the contact trace: 0.04 -> 0.03 m/s "
+         "while moving along, so the narrow-cone lateral sensor keeps a 1.5 cm peg through the turn "
+         "(single-peg probe: lateral contact 400/400 steps for both sizes, was 120-260/400 for the "
+         "small peg, which was lost after ~20 s)");
+  t.real("model.turn_diagonal_weight", &P::turn_diagonal_weight, 0.0, Bounds::closed(0, 1), "1",
+         "the reading held at the setpoint is max(x_lateral, this x_diagonal); 0 = the lateral sensor "
+         "alone");
+  t.real("model.turn_reference", &P::turn_reference, 0.01, Bounds::above(0), "m/s",
          "persistent turn output counted as turn-towards activity 1 for the bias to Q; circling a peg "
-         "needs ~0.02-0.03 m/s per wheel for seconds");
+         "at 0.03 m/s needs ~0.012-0.018 m/s per wheel for seconds (0.02 left steady circling at "
+         "activity ~0.7, so Q saturated just below threshold)");
   t.real("model.turn_persistence_tau", &P::turn_persistence_tau, 1.0, Bounds::above(0), "s",
          "the activity that feeds Q is the turn output low-passed with this time constant (signed): "
          "circling turns one way for seconds, moving along a wall corrects both ways and cancels, so "
@@ -70,9 +78,11 @@ ParamTable<SmmParams> build() {
   t.real("model.q_tau", &P::q_tau, 3.0, Bounds::above(0), "s",
          "leak of Q: only sustained circling reaches the threshold (Q saturates at bias_rate q_tau u), "
          "an interrupted circle is forgotten in a few s");
-  t.real("model.bias_rate", &P::bias_rate, 0.45, Bounds::at_least(0), "1/s",
-         "designer's bias: at full turn-towards activity Q reaches threshold after ~4 s = 40 steps of "
-         "circling (Table 1 'before': ~40 steps): 0.45 q_tau (1 - exp(-4/q_tau)) = 1");
+  t.real("model.bias_rate", &P::bias_rate, 0.6, Bounds::at_least(0), "1/s",
+         "designer's bias: at full turn-towards activity Q would reach threshold after ~30 steps "
+         "(0.6 q_tau (1 - exp(-3/q_tau)) = 1.1); circling in the arena is rarely at full activity, "
+         "and a single peg is grasped after ~40 steps (Table 1 'before': ~40 steps). 0.45 left "
+         "arena encounters at Q ~0.97 (measured)");
   t.real("model.smm_q_gain", &P::smm_q_gain, 2.0, Bounds::at_least(0), "1/s",
          "gain of the SMM onto Q (c sum_j w_j a_j / sum_j a_j, a weighted mean weight <= eta/epsilon): a "
          "fully formed association (mean weight ~0.5) adds ~1/s, about twice the designer's bias");
@@ -143,6 +153,10 @@ ParamTable<SmmParams> build() {
          "k_L max(0, A - c G), G / A the grasp / avoid associations of the current map activity; 1 = the "
          "net association decides; 0 = independent pathways (one failed lift can then silence grasping "
          "everywhere while the map does not separate the pegs)");
+  t.real("model.leave_turn_inhibition", &P::leave_turn_inhibition, 1.0, Bounds::closed(0, 1), "1",
+         "DEVIATION [S] 2.3 ('if not it moves on'): the avoid drive L inhibits turn towards object by "
+         "(1 - this L), so that after a failed lift the robot leaves the peg instead of circling it "
+         "again at once (measured: without it the robot re-grasped the same large peg 3-5 times)");
   t.real("model.leave_turn_gain", &P::leave_turn_gain, 0.05, Bounds::at_least(0), "m/s",
          "L turns away from the side of the contact, overriding turn towards object at L ~ 1");
   t.real("model.leave_forward_gain", &P::leave_forward_gain, 0.0, Bounds::at_least(0), "m/s",
@@ -165,14 +179,17 @@ ParamTable<SmmParams> build() {
   t.real("model.smm_beta", &P::smm_beta, 0.8, Bounds::open(0, 1), "1",
          "[S] Eq. 3 leak beta: time constant ~5 steps, longer than the IR-noise oscillation of the "
          "moving-along path, shorter than an encounter");
-  t.real("model.smm_ir_scale", &P::smm_ir_scale, 256, Bounds::above(0), "raw per input unit",
-         "DEVIATION [S] 'raw signals': IR enters as ir/256. Eq. 3 has no width, so the input scale is "
-         "the tuning width: raw 0..1023 would make exp(-1/2 ||w-in||^2) zero for every unit; 256 puts a "
-         "quarter-scale reading difference at one unit of distance (sweep in docs/model-smm.md)");
-  t.real("model.smm_omega_scale", &P::smm_omega_scale, 0.1, Bounds::above(0), "m/s per input unit",
-         "DEVIATION: angular velocity (v_l - v_r) enters as omega/0.1 m/s; while moving along a peg the "
-         "speed difference swings by ~0.065 m/s (sd) from step to step, so this keeps the 10-element "
-         "history at ~2 units of noise");
+  t.real("model.smm_ir_scale", &P::smm_ir_scale, 128, Bounds::above(0), "raw per input unit",
+         "DEVIATION [S] 'raw signals': IR enters as ir/128. Eq. 3 has no width, so the input scale is "
+         "the tuning width: raw 0..1023 would make exp(-1/2 ||w-in||^2) zero for every unit. 128: the "
+         "lateral reading while circling a 3 cm peg (~170 raw) and a 1.5 cm one (~90-130 raw, the "
+         "diagonal sensor then up to ~400) differ by about one unit; 256 made them alike (cos 0.98), 64 "
+         "left every unit silent (circling trace ~0.001, nothing learned) (sweeps in docs/model-smm.md)");
+  t.real("model.smm_omega_scale", &P::smm_omega_scale, 0.02, Bounds::above(0), "m/s per input unit",
+         "DEVIATION: angular velocity (v_l - v_r) enters as omega/0.02 m/s. With the slower, smooth "
+         "moving along (turn_slowdown) a single peg is circled at omega 0.025 (3 cm) / 0.033 m/s "
+         "(1.5 cm), sd 0.01-0.02; at 0.1 m/s per unit (the old value, set for a jagged path with sd "
+         "0.065) the whole circling range was 0.3 units, invisible to the map");
   t.real("model.som_rate", &P::som_rate, 0.1, Bounds::closed(0, 1), "1/step", "initial Kohonen learning rate");
   t.real("model.som_rate_final", &P::som_rate_final, 0.01, Bounds::closed(0, 1), "1/step",
          "final Kohonen rate: stays > 0 so the map can restructure (paper: new pegs -> new mapping)");
@@ -180,6 +197,11 @@ ParamTable<SmmParams> build() {
   t.real("model.som_radius_final", &P::som_radius_final, 0.7, Bounds::above(0), "grid units", "final neighbourhood sd");
   t.real("model.som_decay_steps", &P::som_decay_steps, 2000, Bounds::above(0), "learning steps",
          "exponential time constant of rate and radius schedules (about 50 circled pegs)");
+  t.boolean("model.smm_gate_persistent_turn", &P::smm_gate_persistent_turn, true,
+            "DEVIATION: the Kohonen gain and the circling trace are the contact trace times the "
+            "persistent turn activity (the same signal that feeds Q), so the map organizes on circling "
+            "pegs ('as the robot circles around pegs the SMM gets inputs'), not on moving along walls or "
+            "bumping into things; false = contact trace alone");
   t.real("model.trace_rate", &P::trace_rate, 0.2, Bounds::closed(0, 1), "1/step",
          "how fast the circling trace follows the SMM activation while circling (~0.5 s)");
   t.boolean("model.smm_circling_trace", &P::circling_trace, true,

@@ -5,6 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 BIN := $(BUILD)/categorize
+MAKEFLAGS += --no-print-directory
 
 .PHONY: build deps configure run test test-asan bench golden docs reproduce reproduce-h reproduce-s clean format tidy
 
@@ -17,8 +18,9 @@ deps:
 configure: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
 
+# --fresh: a folder left by an older build is run again, one of this build is resumed
 run: build
-	$(BIN) run experiments/default.toml
+	$(BIN) run experiments/default.toml --fresh
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -19,6 +19,6 @@ for f in "$case_dir"/expected/*; do
 done
 for f in "$tmp"/run/*; do
   name=$(basename "$f")
-  [ -f "$f" ] && [ "$name" != manifest.json ] && [ ! -e "$case_dir/expected/$name" ] && { echo "golden: new file $name not in $case_dir/expected"; status=1; }
+  [ -f "$f" ] && [ "$name" != manifest.json ] && [ "$name" != program.txt ] && [ ! -e "$case_dir/expected/$name" ] && { echo "golden: new file $name not in $case_dir/expected"; status=1; }
 done
 exit $status

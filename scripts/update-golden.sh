@@ -13,7 +13,7 @@ for exp in tests/golden/*/experiment.toml; do
   mkdir -p "$case_dir/expected"
   for f in "$tmp"/run/*; do
     name=$(basename "$f")
-    [ -f "$f" ] && [ "$name" != manifest.json ] && cp "$f" "$case_dir/expected/$name"
+    [ -f "$f" ] && [ "$name" != manifest.json ] && [ "$name" != program.txt ] && cp "$f" "$case_dir/expected/$name"
   done
   rm -rf "$tmp"
   echo "golden: $case_dir/expected ($(ls "$case_dir/expected" | wc -l) files)"

@@ -173,8 +173,20 @@ int run(Experiment e, const RunOptions& o) {
                                    "add --fresh to discard it, or choose another --out");
     for (const auto& entry : fs::directory_iterator(out)) fs::remove_all(entry.path());
   }
+  // ... and to one build of the program: results of another build are not mixed in
+  const std::string program = fmt::format("categorize {} ({}, {})\n", kVersion, kGitRevision, kBuildType);
+  const fs::path program_file = out / "program.txt";
+  if (!o.fresh && fs::exists(program_file) && output::read_file(program_file) != program) {
+    std::string made_by = output::read_file(program_file);
+    if (!made_by.empty() && made_by.back() == '\n') made_by.pop_back();
+    throw experiment::bad_input(out.string(), fmt::format("was made by another build ({}); add --fresh to run it "
+                                                          "again with this one, or choose another --out", made_by));
+  }
+  if (o.fresh && fs::exists(program_file) && output::read_file(program_file) != program)
+    for (const auto& entry : fs::directory_iterator(out)) fs::remove_all(entry.path());
   check_writable(out);
   output::write_atomic(config_file, identity);
+  output::write_atomic(program_file, program);
   const fs::path trials_dir = out / "trials";
   for (const fs::path& dir : {out, trials_dir})  // temporaries left by a killed run
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -257,13 +269,15 @@ int merge(const fs::path& out, const std::vector<fs::path>& shards, bool fresh) 
   auto bad = [](const fs::path& where, std::string what) {
     return experiment::bad_input(where.string(), std::move(what));
   };
-  std::string identity;
+  std::string identity, program;
   fs::path first;
   for (const auto& dir : shards) {
     if (!fs::exists(dir / "config.toml")) throw bad(dir, "is not a run folder (no config.toml)");
     const std::string text = output::read_file(dir / "config.toml");
-    if (identity.empty()) identity = text, first = dir;
+    const std::string made_by = fs::exists(dir / "program.txt") ? output::read_file(dir / "program.txt") : "";
+    if (identity.empty()) identity = text, program = made_by, first = dir;
     if (text != identity) throw bad(dir, fmt::format("has another configuration than {}", first.string()));
+    if (made_by != program) throw bad(dir, fmt::format("was made by another build than {}", first.string()));
   }
   const fs::path tmp_config = fs::temp_directory_path() / fmt::format("categorize-merge-{}.toml", ::getpid());
   output::write_atomic(tmp_config, identity);
@@ -300,6 +314,7 @@ int merge(const fs::path& out, const std::vector<fs::path>& shards, bool fresh) 
     for (const auto& entry : fs::directory_iterator(out)) fs::remove_all(entry.path());
   check_writable(out);
   output::write_atomic(out / "config.toml", identity);
+  if (!program.empty()) output::write_atomic(out / "program.txt", program);
   const auto start = std::chrono::system_clock::now();
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = cpu_seconds();

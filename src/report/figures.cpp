@@ -36,6 +36,7 @@ void gnuplot(const fs::path& dir, const std::string& name, const std::string& sc
 const char* kCommon =
     "set datafile separator ','\n"
     "set grid lc rgb '#dddddd'\n"
+    "set autoscale xfix\n"
     "set key top left box opaque\n";
 
 std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std::string& fmtx, long trial) {
@@ -45,7 +46,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
   gnuplot(dir, "fig7",
           fmt::format("{}\nset output 'fig7.{}'\n{}"
                       "set title 'Fig 7: cumulative explored and ignored {} objects (mean +- sd over {} trials)'\n"
-                      "set xlabel '{} objects encountered'\nset ylabel 'cumulative number of objects'\n"
+                      "set xlabel '{} objects encountered'\nset ylabel 'cumulative number of objects'\nset yrange [0:*]\n"
                       "plot '../cumulative.csv' skip 1 using 1:($2-$3):($2+$3) with filledcurves fc rgb '#a8c0ff' "
                       "fs transparent solid 0.5 notitle, \\\n"
                       "  '' skip 1 using 1:($4-$5):($4+$5) with filledcurves fc rgb '#ffb0a0' fs transparent solid 0.5 "

@@ -43,3 +43,13 @@ set -e
 [ $code -eq 130 ] || fail "SIGINT should exit 130, got $code"
 grep -q "run the same command again to resume" "$tmp/int.err" || fail "no resume hint: $(cat "$tmp/int.err")"
 echo "resume: identical after $kills kills; refusal and SIGINT as documented"
+
+# a folder made by another build of the program is refused too (simulated by editing program.txt)
+echo "categorize 0.0.0 (other, Release)" > "$tmp/killed/program.txt"
+set +e
+msg=$("$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/killed" --quiet 2>&1)
+code=$?
+set -e
+[ $code -eq 2 ] || fail "another build's folder should exit 2, got $code"
+[ "$msg" = "$tmp/killed: was made by another build (categorize 0.0.0 (other, Release)); add --fresh to run it again with this one, or choose another --out" ] || fail "message: $msg"
+echo "resume: another build's folder refused"

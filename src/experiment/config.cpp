@@ -240,6 +240,14 @@ const ParamSpec* find_param(const Experiment& e, const std::string& key) {
   return nullptr;
 }
 
+Value get_param(const Experiment& e, const std::string& key) {
+  Experiment copy = e;
+  for (auto& sec : sections(copy))
+    for (const auto& spec : *sec.specs)
+      if (sec.prefix + spec.key == key) return sec.get(spec.key);
+  return std::string{};
+}
+
 std::string set_param(Experiment& e, const std::string& key, const Value& v) {
   for (auto& sec : sections(e))
     for (const auto& spec : *sec.specs)

@@ -53,6 +53,8 @@ Experiment load_experiment(const std::optional<std::filesystem::path>& file,
 
 // The spec of a key of this experiment (model keys depend on the model; objects.NAME.FIELD), or null.
 const ParamSpec* find_param(const Experiment& e, const std::string& key);
+// The current value of a key of this experiment (the key must exist: see find_param).
+Value get_param(const Experiment& e, const std::string& key);
 // Sets a key of an experiment after checking it; returns the problem or "".
 std::string set_param(Experiment& e, const std::string& key, const Value& v);
 

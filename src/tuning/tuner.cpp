@@ -67,13 +67,14 @@ double fig7_reference_increment(int k) { return k <= 6 ? 1.0 : k <= 12 ? 0.5 : 0
 std::vector<Param> parse_params(const Experiment& e, const std::vector<std::string>& specs) {
   std::vector<std::string> given = specs;
   if (given.empty()) {
-    // [H] and [S] share eta and epsilon; alpha and beta are [H]'s leaky-integrator constants
+    // [H] and [S] share eta and epsilon; alpha and beta are [H]'s leaky-integrator constants.
+    // Bounds: half to twice the current value, inside the key's allowed range.
     for (const char* k : {"model.alpha", "model.beta", "model.eta", "model.epsilon"}) {
       const auto* spec = experiment::find_param(e, k);
       if (!spec) continue;
-      const double d = std::get<double>(experiment::find_param(e, k)->default_value);
-      const double lo = spec->bounds.contains(d / 4) ? d / 4 : d / 2;
-      const double hi = spec->bounds.contains(std::min(d * 2, 0.99)) ? std::min(d * 2, 0.99) : d;
+      const double d = std::get<double>(experiment::get_param(e, k));
+      double lo = d / 2, hi = d * 2;
+      while (!spec->bounds.contains(hi) && hi > d) hi = 0.5 * (hi + d);
       given.push_back(fmt::format("{}={}:{}", k, lo, hi));
     }
   }
@@ -101,7 +102,11 @@ std::vector<Param> parse_params(const Experiment& e, const std::vector<std::stri
     for (double v : {p.low, p.high})
       if (!spec->bounds.contains(v))
         throw bad_input(where, fmt::format("{} is outside the allowed range of {} ({})", v, p.key, spec->allowed()));
-    p.start = c2 == std::string::npos ? 0.5 * (p.low + p.high) : number(range.substr(c2 + 1), where);
+    // START defaults to the experiment's current value (clamped into the bounds)
+    const Value current = experiment::get_param(e, p.key);
+    const double now = std::holds_alternative<double>(current) ? std::get<double>(current)
+                                                               : static_cast<double>(std::get<std::int64_t>(current));
+    p.start = c2 == std::string::npos ? std::clamp(now, p.low, p.high) : number(range.substr(c2 + 1), where);
     if (p.start < p.low || p.start > p.high)
       throw bad_input(where, fmt::format("START {} is outside [{}, {}]", p.start, p.low, p.high));
     params.push_back(p);

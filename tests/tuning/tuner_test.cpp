@@ -92,6 +92,14 @@ TEST(Tuner, DefaultParamsAreTheModelsLearningConstants) {
   EXPECT_EQ(p[0].key, "model.alpha");
   EXPECT_EQ(p[3].key, "model.epsilon");
   for (const auto& x : p) EXPECT_LT(x.low, x.high);
+  // the search starts from the experiment's current values, inside half..twice them
+  EXPECT_EQ(p[1].start, e.reentrant.beta);
+  EXPECT_EQ(p[1].low, e.reentrant.beta / 2);
+  EXPECT_LT(p[1].high, 1.0);
+  EXPECT_EQ(p[2].start, e.reentrant.eta);
+  EXPECT_EQ(p[2].high, 2 * e.reentrant.eta);
+  const auto q = parse_params(e, {"model.beta=0.2:0.5"});
+  EXPECT_EQ(q[0].start, 0.5);  // the current value clamped into the bounds
 }
 
 TEST(Tuner, ObjectivesOfSyntheticTrials) {

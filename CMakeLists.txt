@@ -12,7 +12,7 @@ endif()
 option(CATEGORIZE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CATEGORIZE_WERROR "Treat warnings as errors" OFF)
 
-# deterministic math: FMA contraction changes bits between builds; no -ffast-math, no -march=native
+# deterministic math: FMA contraction changes bits between builds; no fast-math or native-arch flags
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -ffp-contract=off)
 if(CATEGORIZE_WERROR)
   add_compile_options(-Werror)

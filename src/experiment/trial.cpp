@@ -139,10 +139,13 @@ std::string weight_row(std::int64_t trial, long step, int explored, const reentr
                      p.V1_VA2inh, p.V9_VA2exc, p.H1_HA2inh, p.H9_HA2exc);
 }
 
+// Objects, start pose and respawns: the trial's own seed, or trial 0's with experiment.same_layout.
+std::uint64_t layout_seed(const Experiment& e, const TrialResult& r) {
+  return e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
+}
+
 void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
-  const std::uint64_t layout_seed =
-      e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
-  world::World w(e.world, e.objects, r.seed, layout_seed);
+  world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
   write_layout(w, r);
   reentrant::ReentrantModel model(e.reentrant, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"collected", "explored", "ignored"});
@@ -206,9 +209,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
 // [S] protocol: before (learning off) until `measure_encounters` of each kind, a learning phase
 // of `learning_encounters`, then after (learning on) until `measure_encounters` of each kind.
 void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
-  const std::uint64_t layout_seed =
-      e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : r.seed;
-  world::World w(e.world, e.objects, r.seed, layout_seed);
+  world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
   write_layout(w, r);
   smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"grasped", "grasped", "left"});

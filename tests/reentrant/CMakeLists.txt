@@ -1,5 +1,5 @@
 add_executable(test_reentrant model_test.cpp)
-target_link_libraries(test_reentrant PRIVATE cat_reentrant GTest::gtest_main)
+target_link_libraries(test_reentrant PRIVATE test_alloc_counter cat_reentrant GTest::gtest_main)
 gtest_discover_tests(test_reentrant)
 
 # closed loop with the ODE world, once it builds (dev check of explore / ignore behaviour)

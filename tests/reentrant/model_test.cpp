@@ -9,24 +9,11 @@
 #include <cstdlib>
 #include <new>
 
+#include "support/alloc_counter.h"
+
 using namespace categorize;
 using namespace categorize::reentrant;
 
-// ---- allocation counter: a global operator new hook ------------------------------------------
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 constexpr int W = robot::kCameraWidth, H = robot::kCameraHeight;
@@ -127,11 +114,9 @@ TEST(ReentrantModel, StepAllocatesNothing) {
   o.gripper = 250;
   o.arm = 255;
   m.step(o);
-  g_allocations = 0;
-  g_counting = true;
+  test::start_counting_allocations();
   for (int t = 0; t < 50; ++t) m.step(o);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(test::stop_counting_allocations(), 0);
   EXPECT_GT(m.probe().value, 0.0);  // learning ran during the counted steps
 }
 

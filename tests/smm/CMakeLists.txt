@@ -1,6 +1,6 @@
 # tests of the [S] model (cat_smm)
 add_executable(test_smm smm_test.cpp alloc_test.cpp toy_arena_test.cpp)
-target_link_libraries(test_smm PRIVATE cat_smm fmt::fmt GTest::gtest_main)
+target_link_libraries(test_smm PRIVATE test_alloc_counter cat_smm fmt::fmt GTest::gtest_main)
 gtest_discover_tests(test_smm)
 
 # closed-loop development test against the ODE world (only once the world builds)

@@ -8,23 +8,15 @@
 #include <thread>
 
 #include "support.h"
+#include "support/alloc_counter.h"
 
 using namespace categorize;
 using namespace categorize::world;
 using namespace categorize::world::test;
 
-// count heap allocations while armed (not under the sanitizers, which own operator new)
+// the sanitizers own operator new: allocation counting runs only in the plain builds
 #if !defined(__SANITIZE_ADDRESS__)
 #define CATEGORIZE_COUNT_ALLOCATIONS 1
-static std::atomic<bool> g_armed{false};
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 #endif
 
 namespace {
@@ -53,11 +45,9 @@ TEST(Determinism, StepAllocatesNothing) {
 #ifdef CATEGORIZE_COUNT_ALLOCATIONS
   World w(default_world_params(), default_objects_h(), 9);
   for (long s = 0; s < 50; ++s) w.step(scripted_command(s));  // warm ODE's pools
-  g_allocations = 0;
-  g_armed = true;
+  categorize::test::start_counting_allocations();
   for (long s = 50; s < 550; ++s) w.step(scripted_command(s));
-  g_armed = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(categorize::test::stop_counting_allocations(), 0);
 #else
   GTEST_SKIP() << "allocation counting is off under the sanitizers";
 #endif

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", options.jobs, "trials run in parallel (default: all cores)")
       ->check(CLI::Range(1, 1024));
   run->add_option("--out", options.out, "run folder (overrides experiment.output)");
-  run->add_option("--set", sets, "override a key: --set model.beta=0.6 (repeatable)")->take_all();
+  run->add_option("--set", sets, "override a key: --set model.beta=0.6 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
   run->add_option("--trial", options.single_trial, "run only trial K (0-based) into the run folder")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--fresh", options.fresh, "discard an existing run folder made with another configuration");
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   std::string validate_file;
   bool reference = false;
   validate->add_option("EXPERIMENT", validate_file, "experiment file (TOML); none = the built-in default");
-  validate->add_option("--set", sets, "override a key: --set model.beta=0.6 (repeatable)")->take_all();
+  validate->add_option("--set", sets, "override a key: --set model.beta=0.6 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
   validate->add_flag("--reference", reference, "print the reference table of every key (markdown) instead");
 
   // tune
@@ -91,6 +91,8 @@ int main(int argc, char** argv) {
   tune->add_option("--param", tune_options.params,
                    "a key and its bounds, NAME=LOW:HIGH[:START] (repeatable; default: the model's alpha, beta, eta, "
                    "epsilon around their defaults)")
+      ->expected(1)
+      ->allow_extra_args(false)
       ->take_all();
   tune->add_option("--algorithm", tune_options.algorithm, "NLopt algorithm")
       ->check(CLI::IsMember(tuning::algorithm_names()))
@@ -107,7 +109,7 @@ int main(int argc, char** argv) {
   tune->add_option("--jobs,-j", tune_options.jobs, "trials run in parallel (default: all cores)")
       ->check(CLI::Range(1, 1024));
   tune->add_option("--out", tune_options.out, "folder for tune.csv and best.toml (default: out/<name>-tune)");
-  tune->add_option("--set", sets, "override a key before tuning (repeatable)")->take_all();
+  tune->add_option("--set", sets, "override a key before tuning (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
   tune->add_flag("--quiet,-q", tune_options.quiet, "no progress output");
 
   // report
@@ -131,7 +133,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000000));
   snapshot->add_option("--out", snapshot_out, "folder for camera.png, fovea.png, arena.png, sensors.csv")
       ->capture_default_str();
-  snapshot->add_option("--set", sets, "override a key: --set objects.plain.count=5 (repeatable)")->take_all();
+  snapshot->add_option("--set", sets, "override a key: --set objects.plain.count=5 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
 
   try {
     app.parse(argc, argv);

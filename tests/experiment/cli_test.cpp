@@ -156,6 +156,11 @@ TEST_F(Cli, ValidatePrintsTheResolvedConfiguration) {
   EXPECT_NE(r.out.find("\nbeta = 0.6  #"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("units"), std::string::npos);
   EXPECT_EQ(run("validate x.toml --set model.beta=3").code, 2);
+  // repeated --set before or after the file
+  const auto s = run("validate --set model.beta=0.7 --set model.alpha=0.2 x.toml");
+  EXPECT_EQ(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("\nbeta = 0.7  #"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("\nalpha = 0.2  #"), std::string::npos) << s.out;
 }
 
 TEST_F(Cli, ValidateOfTheShippedExperiments) {

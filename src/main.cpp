@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <optional>
 
 #include "batch/batch.h"

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <deque>
 #include <memory>
 
 #include "core/random.h"
@@ -15,8 +14,28 @@ namespace categorize::experiment {
 
 namespace {
 
-// Pearson correlation of the last n samples of two series; 0 while undefined.
-double correlation(const std::deque<double>& a, const std::deque<double>& b) {
+// The last `capacity` samples of a series, oldest first; preallocated, so pushing never allocates.
+class Window {
+ public:
+  explicit Window(std::size_t capacity) : v_(capacity) {}
+  void push(double x) {
+    v_[(start_ + n_) % v_.size()] = x;
+    if (n_ < v_.size())
+      ++n_;
+    else
+      start_ = (start_ + 1) % v_.size();
+  }
+  std::size_t size() const { return n_; }
+  double operator[](std::size_t i) const { return v_[(start_ + i) % v_.size()]; }
+  double back() const { return (*this)[n_ - 1]; }
+
+ private:
+  std::vector<double> v_;
+  std::size_t start_ = 0, n_ = 0;
+};
+
+// Pearson correlation of two windows; 0 while undefined.
+double correlation(const Window& a, const Window& b) {
   const double n = static_cast<double>(a.size());
   if (a.size() < 2) return 0;
   double ma = 0, mb = 0;
@@ -152,7 +171,8 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
   std::string& trajectory = r.tables["trajectory.csv"];
   std::string& sync = r.tables["sync.csv"];
   std::string& weights = r.tables["weights.csv"];
-  std::deque<double> v1h1, v9h9, ha2, va2;
+  const auto window = static_cast<std::size_t>(e.run.sync_window);
+  Window v1h1(window), v9h9(window), ha2(window), va2(window);
   int explored = 0;
   long step = 0, last_weight_step = 0;
   weights += weight_row(r.index, 0, 0, model.probe());
@@ -169,8 +189,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
     // book-keeping (ground truth: labels only)
     const std::size_t before = book.encounters().size();
     book.update();
-    if (w.held_object() >= 0 && w.held_object_lifted()) {
-      book.update();
+    if (w.held_object() >= 0 && w.held_object_lifted()) {  // collected: taken out of the gripper
       w.take_held_object();
       book.collected();
     }
@@ -182,11 +201,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
       }
     }
     // synchronisation ([H] Figs 8, 9): products of mean area activities, sliding correlations
-    auto push = [&](std::deque<double>& q, double x) {
-      q.push_back(x);
-      if (static_cast<std::int64_t>(q.size()) > e.run.sync_window) q.pop_front();
-    };
-    push(v1h1, p.v1 * p.h1), push(v9h9, p.v9 * p.h9), push(ha2, p.ha2_inh), push(va2, p.va2_inh);
+    v1h1.push(p.v1 * p.h1), v9h9.push(p.v9 * p.h9), ha2.push(p.ha2_inh), va2.push(p.va2_inh);
     if ((step + 1) % e.run.trajectory_every == 0) {
       trajectory_row(w, r.index, step + 1, trajectory);
       sync += fmt::format("{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", r.index, step + 1, v1h1.back(), v9h9.back(),

@@ -45,11 +45,11 @@ docs: build
 
 # the full paper experiments, each followed by its report (claims table printed)
 reproduce-h: build
-	-$(BIN) run experiments/conductive-objects.toml
+	-$(BIN) run experiments/conductive-objects.toml --fresh
 	$(BIN) report out/conductive-objects
 
 reproduce-s: build
-	-$(BIN) run experiments/graspable-pegs.toml
+	-$(BIN) run experiments/graspable-pegs.toml --fresh
 	$(BIN) report out/graspable-pegs
 
 reproduce: reproduce-h reproduce-s

@@ -141,6 +141,7 @@ int report(const Experiment& e, const fs::path& out, const std::vector<TrialResu
               out.c_str(), e.run.model == "reentrant" ? ", cumulative.csv, sync.csv, weights.csv, trajectory.csv"
                                           : ", table1.csv, smm.csv, trajectory.csv");
   std::fputs(experiment::headline(e, finished_trials).c_str(), stdout);
+  std::printf("the paper's claims and figures: categorize report %s\n", out.c_str());
   if (n_failed)
     std::printf("%d trial(s) failed; see the status and reason columns of %s/trials.csv\n", n_failed, out.c_str());
   return n_failed ? 1 : 0;

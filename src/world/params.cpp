@@ -31,8 +31,8 @@ const ParamTable<ObjectKind>& object_kind_table() {
   return table;
 }
 
-static ObjectKind make_kind(std::string name, int count, double diameter, double mass, std::string surface,
-                            double texture, bool conductive) {
+ObjectKind make_kind(std::string name, int count, double diameter, double mass, std::string surface,
+                     double texture, bool conductive) {
   ObjectKind k = object_kind_table().defaults();
   k.name = std::move(name);
   k.count = count;

@@ -33,6 +33,9 @@ struct ObjectKind {
   bool conductive = false;     // the conductivity sensor reads high on it
 };
 const ParamTable<ObjectKind>& object_kind_table();  // field keys: "count", "diameter", ... (no prefix)
+// A kind with the given fields (height 2 cm, as every object of both papers).
+ObjectKind make_kind(std::string name, int count, double diameter, double mass, std::string surface, double texture,
+                     bool conductive);
 std::vector<ObjectKind> default_objects_h();  // [H]: 20 "conductive" striped + 20 "plain" white, 1.5 x 2 cm, 3 g
 std::vector<ObjectKind> default_objects_s();  // [S]: 20 "small" 1.5 cm (3 g) + 20 "large" 3 cm (60 g)
 

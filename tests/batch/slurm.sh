@@ -5,7 +5,7 @@
 source "$(dirname "$0")/lib.sh"
 repo=$(cd "$here/../.." && pwd)
 command -v slurmctld >/dev/null || fail "slurm-wlm is not installed (scripts/install-deps.sh installs it)"
-[ "$(id -u)" -eq 0 ] || { echo "slurm: needs root to start munged/slurmd; skipped"; exit 0; }
+[ "$(id -u)" -eq 0 ] || { echo "slurm: needs root to start munged/slurmd; skipped"; exit 77; }
 node=$(hostname -s)
 s=$tmp/slurm
 mkdir -p "$s"/{state,spool,log,munge}

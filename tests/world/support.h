@@ -26,15 +26,7 @@ inline WorldParams quiet_params(double x = 0.5, double y = 0.5, double heading =
 // One object kind with `count` objects (defaults: 1.5 x 2 cm, 3 g).
 inline ObjectKind kind(std::string name, int count, double diameter = 0.015, double mass = 0.003,
                        std::string surface = "plain", double texture = 0, bool conductive = false) {
-  ObjectKind k = object_kind_table().defaults();
-  k.name = std::move(name);
-  k.count = count;
-  k.diameter = diameter;
-  k.mass = mass;
-  k.surface = std::move(surface);
-  k.texture = texture;
-  k.conductive = conductive;
-  return k;
+  return make_kind(std::move(name), count, diameter, mass, std::move(surface), texture, conductive);
 }
 
 inline robot::Command drive(double left, double right, double arm = 128, double gripper = 0) {

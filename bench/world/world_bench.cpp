@@ -16,11 +16,13 @@ using namespace categorize::world;
 namespace {
 OdeLibrary ode_library;
 
-// a [H] world that has run 30 s under the scripted commands (objects asleep, robot moving)
-std::unique_ptr<World> warm_world(double dt = 0.01) {
+// a [H] ([S]: 20 small + 20 large pegs) world that has run 30 s under the scripted commands
+// (objects asleep, robot moving)
+std::unique_ptr<World> warm_world(double dt = 0.01, bool s_arena = false, bool camera = true) {
   WorldParams p = default_world_params();
   p.dt = dt;
-  auto w = std::make_unique<World>(p, default_objects_h(), 1);
+  auto w = std::make_unique<World>(p, s_arena ? default_objects_s() : default_objects_h(), 1);
+  w->set_camera(camera);
   for (long s = 0; s < 300; ++s) w->step(scripted_command(s));
   return w;
 }
@@ -41,6 +43,14 @@ static void BM_ControlStep_dt5ms(benchmark::State& state) {
   for (auto _ : state) w->step(scripted_command(s++));
 }
 BENCHMARK(BM_ControlStep_dt5ms)->Unit(benchmark::kMicrosecond);
+
+// the [S] arena's control step with the camera (as before) and without it (the [S] trials)
+static void BM_ControlStep_S(benchmark::State& state) {
+  auto w = warm_world(0.01, true, state.range(0) != 0);
+  long s = w->steps();
+  for (auto _ : state) w->step(scripted_command(s++));
+}
+BENCHMARK(BM_ControlStep_S)->ArgName("camera")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 // one physics substep of the [H] arena (robot driving + 40 objects, most asleep)
 static void BM_PhysicsSubstep(benchmark::State& state) {
@@ -92,7 +102,7 @@ static void BM_CameraImage(benchmark::State& state) {
 }
 BENCHMARK(BM_CameraImage)->Arg(2)->Arg(0)->Unit(benchmark::kMicrosecond);
 
-// the 8 IR sensors (5 beams each) against 40 objects and the walls
+// the 8 IR sensors (17 beams each) against 40 objects and the walls
 static void BM_IrRead(benchmark::State& state) {
   auto w = warm_world();
   const WorldParams& p = w->params();

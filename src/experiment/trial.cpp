@@ -77,8 +77,9 @@ class EncounterBook {
         const auto& o = objects[i];
         if (!o.present) continue;
         const double d = distance(pose, o);
+        if (d >= best) continue;  // the bearing only of near objects
         const double bearing = std::remainder(std::atan2(o.y - pose.y, o.x - pose.x) - pose.heading, 2 * M_PI);
-        if (d < best && std::fabs(bearing) < p_.attend_angle) best = d, current_ = static_cast<int>(i);
+        if (std::fabs(bearing) < p_.attend_angle) best = d, current_ = static_cast<int>(i);
       }
       if (current_ >= 0) circling_ = 0, gripped_ = collected_ = false;
     }
@@ -225,6 +226,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
 // of `learning_encounters`, then after (learning on) until `measure_encounters` of each kind.
 void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
   world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
+  w.set_camera(false);  // the IR-only [S] robot never reads the image (the camera was 1/8 of a step)
   write_layout(w, r);
   smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"grasped", "grasped", "left"});

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace categorize::world::detail {
 
@@ -57,23 +58,30 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
   for (int i = 0; i < robot::kIrCount; ++i) {
     const double a = heading + kSensorAngles[i];
     const double ox = x + start * std::cos(a), oy = y + start * std::sin(a);
-    double best = 0;
+    // objects outside the range test cannot be hit by any beam: test each object once per sensor,
+    // then each beam against it (the same per-beam order of hits as beam by beam, so the same bits)
+    std::array<double, kIrBeams> dx, dy, d;
     for (int k = 0; k < kIrBeams; ++k) {
       const double b = a + kExtent * (2.0 * k / (kIrBeams - 1) - 1.0) * p.ir_cone;
-      const double dx = std::cos(b), dy = std::sin(b);
-      double d = ray_walls(ox, oy, dx, dy, s.size);
-      for (int j = 0; j < s.count; ++j) {
-        const SceneObject& o = s.objects[j];
-        if (p.ir_height < o.zlo || p.ir_height > o.zhi) continue;
-        const double ex = o.x - ox, ey = o.y - oy;
-        const double reach = p.ir_range + o.r;
-        if (ex * ex + ey * ey > reach * reach) continue;
-        const double t = ray_circle(ox, oy, dx, dy, o.x, o.y, o.r);
-        if (t >= 0 && t < d) d = t;
+      dx[k] = std::cos(b), dy[k] = std::sin(b);
+      d[k] = ray_walls(ox, oy, dx[k], dy[k], s.size);
+    }
+    for (int j = 0; j < s.count; ++j) {
+      const SceneObject& o = s.objects[j];
+      if (p.ir_height < o.zlo || p.ir_height > o.zhi) continue;
+      const double ex = o.x - ox, ey = o.y - oy;
+      const double reach = p.ir_range + o.r;
+      if (ex * ex + ey * ey > reach * reach) continue;
+      for (int k = 0; k < kIrBeams; ++k) {
+        const double t = ray_circle(ox, oy, dx[k], dy[k], o.x, o.y, o.r);
+        if (t >= 0 && t < d[k]) d[k] = t;
       }
+    }
+    double best = 0;
+    for (int k = 0; k < kIrBeams; ++k) {
       if (2 * k == kIrBeams - 1)
-        out.beam[i] = {ox, oy, ox + std::min(d, p.ir_range) * dx, oy + std::min(d, p.ir_range) * dy};
-      if (d < p.ir_range) best = std::max(best, weights[k] * std::pow(1 - d / p.ir_range, p.ir_exponent));
+        out.beam[i] = {ox, oy, ox + std::min(d[k], p.ir_range) * dx[k], oy + std::min(d[k], p.ir_range) * dy[k]};
+      if (d[k] < p.ir_range) best = std::max(best, weights[k] * std::pow(1 - d[k] / p.ir_range, p.ir_exponent));
     }
     double r = 1023 * best;
     if (r > 0 && p.ir_noise_sd > 0) r += noise.normal(0, p.ir_noise_sd);
@@ -201,9 +209,9 @@ void render_camera(const WorldParams& p, const Scene& s, double cam_x, double ca
   }
   // rows, painter's order: the floor / background, then hits from far to near over the rows whose
   // elevation at the hit's depth lies within its height range (the nearest covering hit wins)
+  for (int r = 0; r < kH; ++r) std::memset(image + r * kW, cs.base[r], kW);  // row-wise, not column by column
   for (int c = 0; c < kW; ++c) {
     const CameraScratch::Hit* list = &cs.hits[static_cast<std::size_t>(c) * CameraScratch::kMaxHits];
-    for (int r = 0; r < kH; ++r) image[r * kW + c] = cs.base[r];
     for (int k = cs.hit_count[c] - 1; k >= 0; --k) {
       const CameraScratch::Hit& h = list[k];
       // row r sees elevation tan v_r = (kH/2 - r - 0.5) / f; covered if zlo <= zc + v_r depth <= zhi

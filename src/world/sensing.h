@@ -2,7 +2,7 @@
 // scene of vertical cylinders inside a square of walls, not as ODE bodies, so they are cheap,
 // exact for upright objects and independent of the physics engine.
 //
-// IR proximity (per sensor, 5 beams over a cone of half-angle c, weights w_k):
+// IR proximity (per sensor, 17 beams over +-2 c, c = ir_cone, weights w_k = 2^-(angle_k / c)^2):
 //   reading = 1023 * max_k w_k (1 - d_k / range)^e   for d_k < range, else 0; + N(0, sd) if > 0
 // Ambient light (lamp at (nest_x, nest_y, light_height)):
 //   L = intensity * (0.15 + 0.85 max(0, cos angle)) / d^2,  reading = base + (1023 - base) L / (1 + L)

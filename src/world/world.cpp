@@ -139,6 +139,7 @@ struct World::Impl {
   long steps = 0;
   double time = 0;
   int substeps = 1;
+  bool camera_on = true;
 
   Impl(const WorldParams& params, std::vector<ObjectKind> k, std::uint64_t seed, std::uint64_t layout_seed)
       : p(params),
@@ -174,7 +175,7 @@ struct World::Impl {
     space = dSweepAndPruneSpaceCreate(nullptr, dSAP_AXES_XYZ);
     contacts = dJointGroupCreate(0);
 
-    // floor (not in the space: collided against it with dSpaceCollide2) and walls
+    // floor (not in the space: collided against it in floor_pass) and walls
     ground = dCreatePlane(nullptr, 0, 0, 1, 0);
     dGeomSetData(ground, &ground_tag);
     const double S = p.arena_size, T = p.wall_thickness, H = p.wall_height;
@@ -582,12 +583,27 @@ struct World::Impl {
     dBodyEnable(objs[held].body);
   }
 
+  // the floor against every enabled geom of the space, in the space's order: what
+  // dSpaceCollide2(ground, space) does (same calls, same contact order), without its AABB tests
+  // against the infinite plane, and walls and sleeping objects skipped before the callback
+  void floor_pass() {
+    dSpaceClean(space);  // dSpaceCollide2 cleans too: the geom order is then that of its loop
+    const int n = dSpaceGetNumGeoms(space);
+    for (int i = 0; i < n; ++i) {
+      const dGeomID g = dSpaceGetGeom(space, i);
+      if (!dGeomIsEnabled(g)) continue;
+      const Tag* t = static_cast<const Tag*>(dGeomGetData(g));
+      if (t->part == Part::wall || (t->part == Part::object && !dBodyIsEnabled(dGeomGetBody(g)))) continue;
+      collide(g, ground);
+    }
+  }
+
   // one physics substep; returns the vertical force the grasp exerts on the held object (N)
   double substep() {
     drive_motors();
     touch = {-1, -1};
     dSpaceCollide(space, this, &near_callback);
-    dSpaceCollide2(ground, reinterpret_cast<dGeomID>(space), this, &near_callback);
+    floor_pass();
     try_grasp();
     dWorldStep(world, p.dt);
     dJointGroupEmpty(contacts);
@@ -680,7 +696,7 @@ struct World::Impl {
       const dReal* R = dBodyGetRotation(objs[i].body);
       dReal aabb[6];
       dGeomGetAABB(objs[i].geom, aabb);
-      scene_objects[n++] = {q[0], q[1], objs[i].r, aabb[4], aabb[5], std::atan2(R[4], R[0]),
+      scene_objects[n++] = {q[0], q[1], objs[i].r, aabb[4], aabb[5], camera_on ? std::atan2(R[4], R[0]) : 0.0,
                             kind_texture[states[i].kind], static_cast<int>(i)};
     }
     detail::Scene scene{p.arena_size, p.wall_height, scene_objects.data(), n};
@@ -704,9 +720,11 @@ struct World::Impl {
       obs.encoders[i] = std::llround(wheel_travel[i] * p.wheel_radius / p.encoder_tick);
       obs.wheel_speed[i] = dJointGetHingeAngleRate(wheel_joint[i]) * p.wheel_radius;
     }
-    const double cx = rp.x + p.camera_forward * std::cos(rp.heading);
-    const double cy = rp.y + p.camera_forward * std::sin(rp.heading);
-    detail::render_camera(p, scene, cx, cy, rp.heading, camera_rng, camera, obs.camera.data());
+    if (camera_on) {
+      const double cx = rp.x + p.camera_forward * std::cos(rp.heading);
+      const double cy = rp.y + p.camera_forward * std::sin(rp.heading);
+      detail::render_camera(p, scene, cx, cy, rp.heading, camera_rng, camera, obs.camera.data());
+    }
     obs.time = time;
   }
 
@@ -748,6 +766,10 @@ World::~World() = default;
 
 const robot::Observation& World::observation() const { return impl_->obs; }
 void World::step(const robot::Command& c) { impl_->step(c); }
+void World::set_camera(bool on) {
+  impl_->camera_on = on;
+  if (!on) impl_->obs.camera.fill(0);
+}
 Pose World::robot_pose() const { return impl_->robot_pose(); }
 double World::robot_tilt() const { return std::acos(std::clamp(dBodyGetRotation(impl_->chassis)[10], -1.0, 1.0)); }
 const std::vector<ObjectState>& World::objects() const { return impl_->states; }

@@ -92,7 +92,7 @@ struct WorldParams {
   double ir_range;            // m, reading 0 beyond
   double ir_height;           // m, height of the IR beams
   double ir_exponent;         // 1, reading = 1023 (1 - d/range)^exponent
-  double ir_cone;             // rad, half-angle of the emission cone (5 beams)
+  double ir_cone;             // rad, half-power angle of the emission cone (17 beams over +-2 ir_cone)
   double ir_noise_sd;         // raw, Gaussian, added to readings in range
   double ambient_base;        // raw, ambient reading in the dark
   double ambient_noise_sd;    // raw
@@ -142,6 +142,10 @@ class World {
 
   const robot::Observation& observation() const;  // readings after the last step (valid after construction)
   void step(const robot::Command&);               // one control step: substeps + all sensors + camera
+  // Off for a model that never reads the image (e.g. [S]'s IR-only robot): step() then skips the
+  // camera and observation().camera stays black (all 0); switched on, the image is back after the
+  // next step. Nothing else changes (the camera has its own noise stream). On by default.
+  void set_camera(bool on);
 
   // ground truth: for the experiment harness only (scoring / logging), never given to a model
   Pose robot_pose() const;

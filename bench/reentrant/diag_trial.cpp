@@ -1,7 +1,8 @@
 // bench/reentrant/diag_trial.cpp: developer diagnostic of the [H] controller in the ODE world.
-// Runs one trial with the harness's encounter definition (attend 0.09 m / 0.6 rad, leave 0.14 m,
-// as EncounterBook in src/experiment/trial.cpp) and prints one line per encounter with what the
-// robot's sensors and maps did during it. Ground truth is used for the log only.
+// Runs one trial with the harness's encounter definition (attend 0.09 m / 0.6 rad, leave 0.14 m, a
+// grip credited to the gripped object, as EncounterBook in src/experiment/trial.cpp) and prints
+// one line per encounter with what the robot's sensors and maps did during it. Ground truth is
+// used for the log only.
 //   reentrant_diag SEED STEPS [model.key=value ...] [attend=0.09] [angle=0.6] [leave=0.14] [every=N]
 #include <cmath>
 #include <cstdio>
@@ -103,6 +104,14 @@ int main(int argc, char** argv) {
         if (d < best && std::fabs(b) < angle) best = d, cur = static_cast<int>(i);
       }
       if (cur >= 0) s = Stats{}, s.object = cur, s.kind = w.objects()[cur].kind, s.start = t;
+    }
+    {  // as EncounterBook: a grip on another object than the open encounter's ends it and starts its own
+      int gripping = w.held_object();
+      if (gripping < 0 && o.gripper > 200) gripping = w.object_between_fingers();
+      if (gripping >= 0 && gripping != cur) {
+        if (cur >= 0) close(t);
+        cur = gripping, s = Stats{}, s.object = cur, s.kind = w.objects()[cur].kind, s.start = t;
+      }
     }
     if (cur >= 0) {
       const auto& ob = w.objects()[cur];

@@ -4,6 +4,7 @@
 // one line per encounter with what the robot's sensors and maps did during it. Ground truth is
 // used for the log only.
 //   reentrant_diag SEED STEPS [model.key=value ...] [attend=0.09] [angle=0.6] [leave=0.14] [every=N]
+//                  [pgm=T0,T1]  (camera images of steps T0..T1 to /tmp/cam_T.pgm)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
   const std::uint64_t seed = std::strtoull(argv[1], nullptr, 10);
   const long steps = std::atol(argv[2]);
   double attend = 0.09, angle = 0.6, leave = 0.14;
-  long every = 0;
+  long every = 0, pgm0 = -1, pgm1 = -1;
   reentrant::ReentrantParams p = reentrant::default_reentrant_params();
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     if (k == "angle") { angle = std::atof(v.c_str()); continue; }
     if (k == "leave") { leave = std::atof(v.c_str()); continue; }
     if (k == "every") { every = std::atol(v.c_str()); continue; }
+    if (k == "pgm") { std::sscanf(v.c_str(), "%ld,%ld", &pgm0, &pgm1); continue; }
     const auto* spec = reentrant::reentrant_param_table().find(k);
     if (!spec) { std::fprintf(stderr, "unknown %s\n", k.c_str()); return 2; }
     Value val;
@@ -84,6 +86,14 @@ int main(int argc, char** argv) {
   int mismatch = 0;
   long n_sync = 0;
   for (long t = 0; t < steps; ++t) {
+    if (t >= pgm0 && t <= pgm1) {  // the image the model sees this step (eye in the every= lines)
+      const auto& img = w.observation().camera;
+      if (FILE* f = std::fopen(("/tmp/cam_" + std::to_string(t) + ".pgm").c_str(), "wb")) {
+        std::fprintf(f, "P5\n%d %d\n255\n", robot::kCameraWidth, robot::kCameraHeight);
+        std::fwrite(img.data(), 1, img.size(), f);
+        std::fclose(f);
+      }
+    }
     const auto c = m.step(w.observation());
     w.step(c);
     const auto pose = w.robot_pose();

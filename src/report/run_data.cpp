@@ -29,6 +29,15 @@ std::vector<std::int64_t> RunData::trial_ids() const {
   return ids;
 }
 
+std::vector<std::int64_t> RunData::ok_trial_ids() const {
+  std::vector<std::int64_t> ids;
+  const auto& t = table("trials.csv");
+  const int status = t.column("status");
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (t.rows[i][status] == "ok") ids.push_back(static_cast<std::int64_t>(t.number(i, "trial")));
+  return ids;
+}
+
 RunData read_run(const fs::path& dir) {
   auto missing = [&](const std::string& name) {
     return experiment::bad_input((dir / name).string(), fmt::format("missing: {} is not a finished run folder (run `categorize run` to completion first)",

@@ -26,6 +26,11 @@ if [ "$m" = h ]; then
   missing=sync.csv
 else
   file "$tmp/run/report/fig5.png" | grep -q "PNG image data" || fail "fig5.png is not a PNG"
+  # trials that failed count for nothing: with every trial marked failed no claim holds
+  cp -r "$here/fixture-s" "$tmp/failed"
+  sed -i '2,$ s/,ok,/,failed,/' "$tmp/failed/trials.csv"
+  "$bin" report "$tmp/failed" --quiet
+  grep -q "^0 of 7 claims hold" "$tmp/failed/report/report.md" || fail "a claim holds on a run whose trials all failed"
   missing=table1.csv
 fi
 rm "$tmp/run/$missing"

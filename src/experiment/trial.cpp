@@ -50,6 +50,22 @@ double correlation(const Window& a, const Window& b) {
   return sab / std::sqrt(saa * sbb);
 }
 
+// [S]: the experimenter takes a lifted peg out of the gripper one control step after the world
+// first reports it lifted: the robot has then sensed the lift once (the weight sensor is [S]'s
+// value signal; taken at once, the model never saw it, because taking re-reads the sensors).
+class Collector {
+ public:
+  bool take(world::World& w) {  // after each step; true when an object was taken
+    const bool now = pending_ && w.held_object() >= 0;
+    pending_ = !now && w.held_object() >= 0 && w.held_object_lifted();
+    if (now) w.take_held_object();
+    return now;
+  }
+
+ private:
+  bool pending_ = false;
+};
+
 // Tracks which object the robot is attending to, from ground truth, to label encounters.
 class EncounterBook {
  public:
@@ -190,7 +206,10 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
     // book-keeping (ground truth: labels only)
     const std::size_t before = book.encounters().size();
     book.update();
-    if (w.held_object() >= 0 && w.held_object_lifted()) {  // collected: taken out of the gripper
+    // collected: taken out of the gripper at once ([H]'s value signal is holding and
+    // conductivity, not weight; with the one-step delay of Collector, 20 trials: the same 7 of
+    // 14 claims, but one trial trapped at the step cap)
+    if (w.held_object() >= 0 && w.held_object_lifted()) {
       w.take_held_object();
       book.collected();
     }
@@ -230,6 +249,7 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
   write_layout(w, r);
   smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"grasped", "grasped", "left"});
+  Collector collector;
   std::string& trajectory = r.tables["trajectory.csv"];
   std::string& phases = r.tables["phases.csv"];
   std::string& smm_rows = r.tables["smm.csv"];
@@ -258,10 +278,7 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
       snapshot.assign(p.activation, p.activation + p.units);
       direction = p.direction;
     }
-    if (w.held_object() >= 0 && w.held_object_lifted()) {
-      w.take_held_object();  // [S] Fig 4: pegs removed from the gripper once grasped
-      book.collected();
-    }
+    if (collector.take(w)) book.collected();  // [S] Fig 4: pegs removed from the gripper once grasped
     if ((step + 1) % e.run.trajectory_every == 0) trajectory_row(w, r.index, step + 1, trajectory);
     if (book.encounters().size() == before) continue;
     // an encounter ended: label it with the phase and move through the protocol

@@ -65,7 +65,7 @@ void run(SmmModel& m, world::World& w, long steps, Phase& ph, bool trace) {
     if (m.probe().circling && gap < 0.03) {
       const int side = m.probe().direction > 0 ? 0 : 1;
       auto& st = ph.stats[kind][side];
-      for (int d = 0; d < 18; ++d) {
+      for (int d = 0; d < m.input().size(); ++d) {
         st.sum[d] += m.input()[d];
         st.sq[d] += m.input()[d] * m.input()[d];
       }
@@ -147,7 +147,7 @@ TEST(SmmClosedLoop, OneTrialBeforeAndAfterLearning) {
     for (int sd = 0; sd < 2; ++sd) {
       const InputStats& st = before.stats[k][sd];
       std::printf("circling %s %s (n %ld): mean/sd", names[k], sd ? "right" : "left ", st.n);
-      for (int d = 0; d < 18; ++d) {
+      for (int d = 0; d < m.input().size(); ++d) {
         const double mu = st.n ? st.sum[d] / st.n : 0, var = st.n ? st.sq[d] / st.n - mu * mu : 0;
         std::printf(" %.2f/%.2f", mu, std::sqrt(std::max(0.0, var)));
       }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 using namespace categorize;
 using namespace categorize::smm;
@@ -153,6 +154,35 @@ TEST(Processes, BringToNestTurnsTowardsTheLight) {
   EXPECT_NEAR(turn_of(bring_to_nest(p, left, 0.1)), 0.1 * turn_of(bring_to_nest(p, left, 1.0)), 1e-12);
 }
 
+// ---------------------------------------------------------------- SMM input
+
+// DEVIATION model.smm_omega_average: the map sees the 8 IR values and the mean of the last
+// smm_history angular velocities (false: the paper's 10-dimensional vector)
+TEST(SmmModel, MapInputIsIrAndTheMeanAngularVelocity) {
+  for (bool average : {true, false}) {
+    SmmParams p = defaults();
+    p.smm_omega_average = average;
+    SmmModel m(p, 7);
+    ASSERT_EQ(m.input().size(), robot::kIrCount + (average ? 1 : p.smm_history));
+    Rng rng(3);
+    std::vector<double> omega;
+    robot::Observation o;
+    for (int t = 0; t < 15; ++t) {
+      o = obs_with_ir({rng.uniform(0, 600), rng.uniform(0, 600), 0, 0, 0, rng.uniform(0, 600)});
+      const robot::Command c = m.step(o);
+      omega.push_back(c.wheel_speed[0] - c.wheel_speed[1]);
+    }
+    EXPECT_FLOAT_EQ(m.input()[0], static_cast<float>(o.ir[0] / p.smm_ir_scale));
+    // the input of the last step holds the omegas of the 10 steps before it
+    double mean = 0;
+    for (int k = 0; k < p.smm_history; ++k) mean += omega[omega.size() - 2 - k] / p.smm_history;
+    if (average)
+      EXPECT_NEAR(m.input()[robot::kIrCount], mean / p.smm_omega_scale, 1e-5);
+    else
+      EXPECT_NEAR(m.input()[robot::kIrCount], omega[omega.size() - 2] / p.smm_omega_scale, 1e-5);
+  }
+}
+
 // ---------------------------------------------------------------- superposition, [S] Eq. 1
 
 TEST(SmmModel, WheelCommandIsTheSumOfAllProcessOutputs) {
@@ -245,7 +275,10 @@ TEST(SmmModel, LateralContactMakesTheRobotCircleThePeg) {
       toy.py = side * (Toy::kBody + radius + 0.015);  // peg beside the robot, lateral sensor on
       double turned = 0, last = toy.heading;
       int on = 0;
-      for (int t = 0; t < 300; ++t) {
+      // 90 s: with the defaults the robot moves along a peg at ~0.01-0.015 m/s (forward_speed 0.03
+      // minus turn_slowdown 0.02), ~25-40 s a round (at 0.04 / 0.01 two rounds took < 30 s)
+      constexpr int kSteps = 900;
+      for (int t = 0; t < kSteps; ++t) {
         const robot::Observation o = toy.observe();
         if (o.ir[side > 0 ? 0 : 5] > 20) ++on;
         toy.move(m.step(o), 0.1);
@@ -253,7 +286,7 @@ TEST(SmmModel, LateralContactMakesTheRobotCircleThePeg) {
         last = toy.heading;
         ASSERT_GT(toy.gap(), 0.0) << "hit the peg at step " << t;
       }
-      EXPECT_GT(on, 240) << "radius " << radius << " side " << side;  // lateral sensor kept on
+      EXPECT_GT(on, kSteps * 4 / 5) << "radius " << radius << " side " << side;  // lateral sensor kept on
       EXPECT_GT(side * turned, 2 * 6.283) << "radius " << radius;     // went round more than twice
       EXPECT_LT(toy.gap(), 0.04);
     }

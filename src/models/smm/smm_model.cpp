@@ -10,11 +10,14 @@ namespace {
 
 constexpr std::uint64_t kMapInitStream = 0x534d4d;  // "SMM"
 
+// SMM input: 8 IR values and the angular velocity vector, or its mean (model.smm_omega_average)
+int omega_inputs(const SmmParams& p) { return p.smm_omega_average ? 1 : p.smm_history; }
+
 SomParams som_params(const SmmParams& p) {
   SomParams s;
   s.rows = p.smm_rows;
   s.cols = p.smm_cols;
-  s.dim = robot::kIrCount + p.smm_history;
+  s.dim = robot::kIrCount + omega_inputs(p);
   s.beta = static_cast<float>(p.smm_beta);
   s.rate = static_cast<float>(p.som_rate);
   s.rate_final = static_cast<float>(p.som_rate_final);
@@ -27,15 +30,15 @@ SomParams som_params(const SmmParams& p) {
 // initial SOM weights: uniform over the plausible range of each input (IR 0..1023, omega within
 // +-2 forward speeds), in input units
 Eigen::VectorXf init_low(const SmmParams& p) {
-  Eigen::VectorXf lo(robot::kIrCount + p.smm_history);
+  Eigen::VectorXf lo(robot::kIrCount + omega_inputs(p));
   lo.head(robot::kIrCount).setZero();
-  lo.tail(p.smm_history).setConstant(static_cast<float>(-2.0 * p.forward_speed / p.smm_omega_scale));
+  lo.tail(omega_inputs(p)).setConstant(static_cast<float>(-2.0 * p.forward_speed / p.smm_omega_scale));
   return lo;
 }
 Eigen::VectorXf init_high(const SmmParams& p) {
-  Eigen::VectorXf hi(robot::kIrCount + p.smm_history);
+  Eigen::VectorXf hi(robot::kIrCount + omega_inputs(p));
   hi.head(robot::kIrCount).setConstant(static_cast<float>(1023.0 / p.smm_ir_scale));
-  hi.tail(p.smm_history).setConstant(static_cast<float>(2.0 * p.forward_speed / p.smm_omega_scale));
+  hi.tail(omega_inputs(p)).setConstant(static_cast<float>(2.0 * p.forward_speed / p.smm_omega_scale));
   return hi;
 }
 
@@ -49,7 +52,7 @@ SmmModel::SmmModel(const SmmParams& p, std::uint64_t seed)
         Rng rng = make_rng(seed);
         return SensoryMotorMap(som_params(p), init_low(p), init_high(p), rng);
       }()),
-      input_(Eigen::VectorXf::Zero(robot::kIrCount + p.smm_history)),
+      input_(Eigen::VectorXf::Zero(robot::kIrCount + omega_inputs(p))),
       omega_(Eigen::VectorXf::Zero(p.smm_history)),
       trace_(Eigen::VectorXf::Zero(p.smm_rows * p.smm_cols)),
       w_grasp_(Eigen::VectorXf::Zero(p.smm_rows * p.smm_cols)),
@@ -68,7 +71,7 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   for (int i = 0; i < robot::kAmbientCount; ++i) light[i] = std::clamp(obs.ambient[i] / 1023.0, 0.0, 1.0);
 
   // value system: the weight sensor ("reinforcement whenever the weight sensor is on"), with a
-  // short memory so that a lift the harness ends at once still counts for a few steps
+  // short memory so that a lift the harness ends after one sensed step counts for a few steps
   value_ = std::max(ramp(obs.weight, p_.weight_threshold, p_.weight_width), p_.value_memory * value_);
   const double value = value_;
   const double weight_now = ramp(obs.weight, p_.weight_threshold, p_.weight_width);
@@ -79,8 +82,11 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
 
   // SMM input: the 8 IR readings and the angular velocity vector (scaled: DEVIATION, see docs)
   for (int i = 0; i < robot::kIrCount; ++i) input_[i] = static_cast<float>(obs.ir[i] / p_.smm_ir_scale);
-  for (int k = 0; k < p_.smm_history; ++k)
-    input_[robot::kIrCount + k] = static_cast<float>(omega_[k] / p_.smm_omega_scale);
+  if (p_.smm_omega_average)  // DEVIATION [S] 10-dim omega: its mean (model.smm_omega_average, see docs)
+    input_[robot::kIrCount] = static_cast<float>(omega_.mean() / p_.smm_omega_scale);
+  else
+    for (int k = 0; k < p_.smm_history; ++k)
+      input_[robot::kIrCount + k] = static_cast<float>(omega_[k] / p_.smm_omega_scale);
   const int winner = map_.activate(input_);  // [S] Eq. 3
   const Eigen::VectorXf& a = map_.normalized();
 

@@ -4,7 +4,8 @@
 //
 // Each step (0.1 s):
 //   x_i = ir_i/1023; contact traces c_L, c_R (turn towards object)
-//   in(t) = (ir_0..7 / ir_scale, omega(t-1..t-10) / omega_scale)          input of the SMM
+//   in(t) = (ir_0..7 / ir_scale, mean omega(t-1..t-10) / omega_scale)     input of the SMM
+//           (smm_omega_average false: the 10 values, as in [S])
 //   a_i(t) = beta a_i(t-1) + exp(-1/2 ||w_i - in(t)||^2)                  [S] Eq. 3
 //   G = c sum_j w_j a_j / sum_j a_j,  A = c sum_j u_j a_j / sum_j a_j         learned associations
 //   Q  += dt (bias_rate u_turn + k_Q (G - k_c A) - k_LQ L - Q/tau_Q)         grasp quantity
@@ -77,7 +78,7 @@ class SmmModel {
   const Eigen::VectorXf& avoid_weights() const { return w_avoid_; }  // (units) u_j: SMM -> L
   Eigen::VectorXf& mutable_grasp_weights() { return w_grasp_; }
   Eigen::VectorXf& mutable_avoid_weights() { return w_avoid_; }
-  const Eigen::VectorXf& input() const { return input_; }           // (8 + history)
+  const Eigen::VectorXf& input() const { return input_; }           // (8 + 1 or 8 + history)
   const Eigen::VectorXf& circling_trace() const { return trace_; }  // (units)
   const SmmParams& params() const { return p_; }
   GraspPhase phase() const { return phase_; }
@@ -92,7 +93,7 @@ class SmmModel {
   SmmParams p_;
   bool learning_ = true;
   SensoryMotorMap map_;
-  Eigen::VectorXf input_;    // (8 + history), scaled SMM input
+  Eigen::VectorXf input_;    // (8 + 1 or 8 + history), scaled SMM input
   Eigen::VectorXf omega_;    // (history), omega(t-1), omega(t-2), ...  m/s
   Eigen::VectorXf trace_;    // (units), SMM activation held from circling
   Eigen::VectorXf w_grasp_;  // (units), SMM -> Q

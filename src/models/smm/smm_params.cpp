@@ -14,17 +14,19 @@ ParamTable<SmmParams> build() {
          "one control step; the project's harness calls step() every 0.1 s (the paper counts 'steps')");
 
   // move forward
-  t.real("model.forward_speed", &P::forward_speed, 0.04, Bounds::closed(0, 0.5), "m/s",
-         "default speed of move forward; a typical Khepera cruising speed (paper silent): the arena's "
-         "1 m is crossed in 25 s");
+  t.real("model.forward_speed", &P::forward_speed, 0.03, Bounds::closed(0, 0.5), "m/s",
+         "default speed of move forward (paper silent; the arena's 1 m is crossed in 33 s). 0.03 (was "
+         "0.04), with turn_slowdown 0.02 and the leave gains: fewer pegs lost while circling, large / "
+         "small grasped before learning 10.8 / 16.0 -> 17.8 / 18.0 of 20 (harness, 6 trials)");
 
   // avoid obstacle
   t.real("model.avoid_gain", &P::avoid_gain, 0.06, Bounds::at_least(0), "m/s",
          "turn away from the side with more proximity: at a full-scale difference the wheels differ "
          "by 2x this, enough to turn on the spot at forward_speed");
   t.real("model.avoid_brake", &P::avoid_brake, 0.04, Bounds::at_least(0), "m/s",
-         "both wheels slow down with frontal proximity; = forward_speed so a full-scale head-on "
-         "reading stops the forward drive");
+         "both wheels slow down with frontal proximity; a full-scale head-on reading stops (and "
+         "slightly reverses) the forward drive. 0.03 (= forward_speed) measured worse: large pegs "
+         "grasped before learning 17.8 -> 14.7 of 20 (harness, 6 trials)");
   t.real("model.avoid_head_on_gain", &P::avoid_head_on_gain, 0.04, Bounds::at_least(0), "m/s",
          "turn when an obstacle is straight ahead (left/right balanced): 'it will first turn'");
   t.real("model.avoid_lateral_weight", &P::avoid_lateral_weight, 0.3, Bounds::closed(0, 1), "1",
@@ -53,9 +55,12 @@ ParamTable<SmmParams> build() {
   t.real("model.turn_memory", &P::turn_memory, 0.92, Bounds::closed(0, 1), "1/step",
          "retention of the contact trace: ~1.2 s, so the robot keeps turning towards a contact it just "
          "lost (that is what makes it circle a peg instead of passing it)");
-  t.real("model.turn_slowdown", &P::turn_slowdown, 0.01, Bounds::at_least(0), "m/s",
-         "turn towards object slows both wheels by this times the contact trace: 0.04 -> 0.03 m/s "
-         "while moving along, so the narrow-cone lateral sensor keeps a 1.5 cm peg through the turn "
+  t.real("model.turn_slowdown", &P::turn_slowdown, 0.02, Bounds::at_least(0), "m/s",
+         "turn towards object slows both wheels by this times the contact trace: 0.03 -> 0.01 m/s "
+         "while moving along, so the robot stays with the peg it circles (0.02, was 0.01, see "
+         "forward_speed; with forward_speed 0.03, 0.01 / 0.015 gave 13.8 / 13.0 large grasped before "
+         "learning of 20, 0.02 gives 17.8; cost: a lone peg, grasping off, is circled < 1 round in 40 s "
+         "and the robot may stop beside it; the earlier 0.01 was chosen so the narrow-cone lateral sensor keeps a 1.5 cm peg through the turn "
          "(single-peg probe: lateral contact 400/400 steps for both sizes, was 120-260/400 for the "
          "small peg, which was lost after ~20 s)");
   t.real("model.turn_diagonal_weight", &P::turn_diagonal_weight, 0.0, Bounds::closed(0, 1), "1",
@@ -138,8 +143,9 @@ ParamTable<SmmParams> build() {
          "SMM -> avoid association; 0 gives the paper's single value system");
 
   t.real("model.value_memory", &P::value_memory, 0.8, Bounds::closed(0, 1), "1/step",
-         "both value systems decay with this retention after their event (~5 steps): a lift the "
-         "harness ends at once (it takes the peg when lifted) and a failed lift then weigh alike in Eq. 4");
+         "both value systems decay with this retention after their event (~5 steps): the harness "
+         "takes a lifted peg one step after the lift (the weight is sensed once), so a lift and a "
+         "failed lift then weigh alike in Eq. 4");
 
   // avoid drive
   t.real("model.leave_tau", &P::leave_tau, 2.0, Bounds::above(0), "s",
@@ -157,10 +163,12 @@ ParamTable<SmmParams> build() {
          "DEVIATION [S] 2.3 ('if not it moves on'): the avoid drive L inhibits turn towards object by "
          "(1 - this L), so that after a failed lift the robot leaves the peg instead of circling it "
          "again at once (measured: without it the robot re-grasped the same large peg 3-5 times)");
-  t.real("model.leave_turn_gain", &P::leave_turn_gain, 0.05, Bounds::at_least(0), "m/s",
-         "L turns away from the side of the contact, overriding turn towards object at L ~ 1");
-  t.real("model.leave_forward_gain", &P::leave_forward_gain, 0.0, Bounds::at_least(0), "m/s",
-         "extra forward speed while leaving (0: the turn alone suffices)");
+  t.real("model.leave_turn_gain", &P::leave_turn_gain, 0.1, Bounds::at_least(0), "m/s",
+         "L turns away from the side of the contact, overriding turn towards object at L ~ 1; 0.1 "
+         "(was 0.05) with the slower forward_speed, so the robot gets clear of a left peg");
+  t.real("model.leave_forward_gain", &P::leave_forward_gain, 0.02, Bounds::at_least(0), "m/s",
+         "extra forward speed while leaving: 0.02 (was 0) makes up for the slower forward_speed and "
+         "turn_slowdown, so the robot moves off the peg instead of turning in place");
 
   // bring to nest
   t.real("model.nest_gain", &P::nest_gain, 0.05, Bounds::at_least(0), "m/s",
@@ -179,17 +187,26 @@ ParamTable<SmmParams> build() {
   t.real("model.smm_beta", &P::smm_beta, 0.8, Bounds::open(0, 1), "1",
          "[S] Eq. 3 leak beta: time constant ~5 steps, longer than the IR-noise oscillation of the "
          "moving-along path, shorter than an encounter");
-  t.real("model.smm_ir_scale", &P::smm_ir_scale, 128, Bounds::above(0), "raw per input unit",
-         "DEVIATION [S] 'raw signals': IR enters as ir/128. Eq. 3 has no width, so the input scale is "
+  t.real("model.smm_ir_scale", &P::smm_ir_scale, 64, Bounds::above(0), "raw per input unit",
+         "DEVIATION [S] 'raw signals': IR enters as ir/64. Eq. 3 has no width, so the input scale is "
          "the tuning width: raw 0..1023 would make exp(-1/2 ||w-in||^2) zero for every unit. 128: the "
          "lateral reading while circling a 3 cm peg (~170 raw) and a 1.5 cm one (~90-130 raw, the "
          "diagonal sensor then up to ~400) differ by about one unit; 256 made them alike (cos 0.98), 64 "
-         "left every unit silent (circling trace ~0.001, nothing learned) (sweeps in docs/model-smm.md)");
+         "left every unit silent (circling trace ~0.001, nothing learned) with the 10 omega inputs. 64 "
+         "(was 128) with smm_omega_average: the map's activation at the end of circling separates "
+         "the sizes 0.82 after learning (128: 0.54; leave-one-out, harness, 6 trials), Fig 5 Jaccard "
+         "0.51 -> 0.14 (128: 0.78 -> 0.29) (sweeps in docs/model-smm.md)");
   t.real("model.smm_omega_scale", &P::smm_omega_scale, 0.02, Bounds::above(0), "m/s per input unit",
          "DEVIATION: angular velocity (v_l - v_r) enters as omega/0.02 m/s. With the slower, smooth "
          "moving along (turn_slowdown) a single peg is circled at omega 0.025 (3 cm) / 0.033 m/s "
          "(1.5 cm), sd 0.01-0.02; at 0.1 m/s per unit (the old value, set for a jagged path with sd "
          "0.065) the whole circling range was 0.3 units, invisible to the map");
+  t.boolean("model.smm_omega_average", &P::smm_omega_average, true,
+            "DEVIATION [S] (10-dimensional angular velocity input): true = the map sees one input, the "
+            "mean of the smm_history angular velocities; false = the paper's vector. The 10 noisy "
+            "values dominate the Eq. 3 distance over the 8 IR values that carry the size (with "
+            "smm_ir_scale 64, harness 6 trials: activation separates the sizes 0.82 after learning, "
+            "0.71 with the 10 values)");
   t.real("model.som_rate", &P::som_rate, 0.1, Bounds::closed(0, 1), "1/step", "initial Kohonen learning rate");
   t.real("model.som_rate_final", &P::som_rate_final, 0.01, Bounds::closed(0, 1), "1/step",
          "final Kohonen rate: stays > 0 so the map can restructure (paper: new pegs -> new mapping)");

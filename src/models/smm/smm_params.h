@@ -95,6 +95,7 @@ struct SmmParams {
   double smm_beta = 0;          // [S] Eq. 3 leak
   double smm_ir_scale = 0;      // raw IR per input unit
   double smm_omega_scale = 0;   // m/s per input unit
+  bool smm_omega_average = false;  // one input: the mean of the angular velocity vector
   double som_rate = 0;          // 1/step, initial Kohonen rate
   double som_rate_final = 0;    // 1/step
   double som_radius = 0;        // grid units, initial neighbourhood sd

@@ -1,0 +1,170 @@
+// tests/smm/encounter_probe.cpp: development probe (not a test). Runs trial K of an [S] experiment
+// exactly as the harness does (same world, layout and model seeds, same protocol) and prints one
+// line per encounter with what happened in it, to find out why encounters end without a grasp.
+// The encounter definition is a copy of the harness's EncounterBook (src/experiment/trial.cpp):
+// starts when a peg's centre is within encounter.attend_distance and encounter.attend_angle of the
+// robot's heading, ends beyond encounter.leave_distance or when the gripper closes on another peg.
+// Ground truth is used for the printout only.
+// Usage: smm_encounter_probe EXPERIMENT.toml [trial=0] [phases=1|3] [key=value ...]
+//   per encounter: phase kind steps_around duration Qmax Lmax attempts(orient starts) lowered
+//   outcome, the peg's displacement (mm), its wall distance, the nearest other peg, the end reason
+#include "core/random.h"
+#include "experiment/config.h"
+#include "models/smm/smm_model.h"
+#include "world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace categorize;
+
+int main(int argc, char** argv) {
+  if (argc < 2) return 2;
+  world::OdeLibrary lib;
+  const int trial = argc > 2 ? std::atoi(argv[2]) : 0;
+  const int phases_to_run = argc > 3 ? std::atoi(argv[3]) : 1;
+  std::vector<std::string> overrides;
+  for (int i = 4; i < argc; ++i) overrides.push_back(argv[i]);
+  const auto e = experiment::load_experiment(std::string(argv[1]), overrides);
+  const auto seed = trial_seed(static_cast<std::uint64_t>(e.run.seed), static_cast<std::uint64_t>(trial));
+  const auto layout = e.run.same_layout ? trial_seed(static_cast<std::uint64_t>(e.run.seed), 0) : seed;
+  world::World w(e.world, e.objects, seed, layout);
+  smm::SmmModel m(e.smm, stream_seed(seed, 2));
+  m.set_learning(false);
+  const double size = e.world.arena_size;
+
+  int current = -1, phase = 0, learned = 0;
+  long start = 0, circ = 0;
+  double qmax = 0, lmax = 0, x0 = 0, y0 = 0;
+  int attempts = 0, lowered = 0, last_phase = 0, dir_sum = 0;
+  bool gripped = false;
+  int measured[8]{};
+  std::string chain;
+  double in_sum[18]{}, in_last[18]{};  // SMM input summed over the circling steps, and the last one
+  // SMM_ENC_INPUTS=FILE appends per encounter: phase kind direction circ mean-input(18) last-input(18)
+  FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
+  int stats[3][2][2]{};  // phase x kind x grasped
+  auto open = [&](int i) {
+    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0);
+    current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
+    chain.clear();
+    x0 = w.objects()[i].x, y0 = w.objects()[i].y;
+  };
+  auto close = [&](const char* why, bool collected) {
+    const auto& o = w.objects()[current];
+    const bool grasped = collected || gripped;
+    double other = 9;
+    for (std::size_t j = 0; j < w.objects().size(); ++j)
+      if (static_cast<int>(j) != current && w.objects()[j].present)
+        other = std::min(other, std::hypot(w.objects()[j].x - x0, w.objects()[j].y - y0));
+    const double wall = std::min({x0, y0, size - x0, size - y0});
+    const int kind = o.kind;
+    std::printf("%6ld %-8s %-5s circ %4ld dur %5ld q %.2f L %.2f att %d low %d %-9s moved %5.1f wall %5.1f other %5.1f dir %+4d %-7s %s\n",
+                start, phase == 0 ? "before" : phase == 1 ? "learning" : "after", w.kinds()[kind].name.c_str(), circ,
+                w.steps() - start, qmax, lmax, attempts, lowered, collected ? "collected" : gripped ? "gripped" : "left",
+                1000 * std::hypot(o.x - x0, o.y - y0), 1000 * wall, 1000 * other, dir_sum, why, chain.c_str());
+    ++stats[phase][kind][grasped ? 1 : 0];
+    if (inputs && circ > 0) {
+      std::fprintf(inputs, "%d %d %s %d %ld", trial, phase, w.kinds()[kind].name.c_str(), dir_sum > 0 ? 1 : -1, circ);
+      for (double x : in_sum) std::fprintf(inputs, " %.3f", x / static_cast<double>(circ));
+      for (double x : in_last) std::fprintf(inputs, " %.3f", x);
+      std::fprintf(inputs, "\n");
+    }
+    current = -1;
+    if (phase == 1) {
+      if (++learned >= e.run.learning_encounters) phase = 2, std::fill(measured, measured + 8, 0);
+      return;
+    }
+    ++measured[kind];
+    bool done = true;
+    for (std::size_t k = 0; k < w.kinds().size(); ++k) done = done && measured[k] >= e.run.measure_encounters;
+    if (done) ++phase, m.set_learning(true), std::fill(measured, measured + 8, 0);
+  };
+  // SMM_ENC_TRACE=FROM:TO prints every step in that range
+  long trace_from = -1, trace_to = -1;
+  const int take_delay = std::getenv("SMM_ENC_TAKE_DELAY") ? std::atoi(std::getenv("SMM_ENC_TAKE_DELAY")) : 1;
+  int lifted_steps = 0;
+  if (const char* t = std::getenv("SMM_ENC_TRACE")) std::sscanf(t, "%ld:%ld", &trace_from, &trace_to);
+  for (long step = 0; step < e.run.max_steps && phase < phases_to_run; ++step) {
+    const robot::Observation& obs = w.observation();
+    const robot::Command cmd = m.step(obs);
+    const auto& p = m.probe();
+    if (step >= trace_from && step <= trace_to) {
+      const auto pose = w.robot_pose();
+      std::printf("t %ld enc %d pose %.3f %.3f %+.2f ir %4.0f %4.0f %4.0f %4.0f %4.0f %4.0f | circ %d dir %+d q %.2f L %.2f ph %d "
+                  "| arm %3.0f grip %3.0f bar %3.0f wt %3.0f | cmd %+.3f %+.3f\n",
+                  step, current, pose.x, pose.y, pose.heading, obs.ir[0], obs.ir[1], obs.ir[2], obs.ir[3], obs.ir[4],
+                  obs.ir[5], p.circling, p.direction, p.q, p.avoid_drive, p.phase, obs.arm, obs.gripper, obs.barrier,
+                  obs.weight, cmd.wheel_speed[0], cmd.wheel_speed[1]);
+    }
+    w.step(cmd);
+    const auto pose = w.robot_pose();
+    const auto& objects = w.objects();
+    if (current >= 0) {
+      const auto& o = objects[current];
+      if (!o.present) close("gone", false);
+      else if (std::hypot(o.x - pose.x, o.y - pose.y) > e.run.leave_distance) close("far", false);
+    }
+    if (current < 0) {
+      double best = e.run.attend_distance;
+      int pick = -1;
+      for (std::size_t i = 0; i < objects.size(); ++i) {
+        const auto& o = objects[i];
+        if (!o.present) continue;
+        const double d = std::hypot(o.x - pose.x, o.y - pose.y);
+        const double b = std::remainder(std::atan2(o.y - pose.y, o.x - pose.x) - pose.heading, 2 * M_PI);
+        if (d < best && std::fabs(b) < e.run.attend_angle) best = d, pick = static_cast<int>(i);
+      }
+      if (pick >= 0) open(pick);
+    }
+    int gripping = w.held_object();
+    if (gripping < 0 && w.observation().gripper > 200) gripping = w.object_between_fingers();
+    if (gripping >= 0 && gripping != current) {
+      if (current >= 0) close("other", false);
+      open(gripping);
+    }
+    if (current >= 0) {
+      if (gripping == current) gripped = true;
+      if (p.circling) {
+        ++circ, dir_sum += p.direction;
+        for (int d = 0; d < 18 && d < m.input().size(); ++d) in_sum[d] += m.input()[d], in_last[d] = m.input()[d];
+      }
+      qmax = std::max(qmax, p.q), lmax = std::max(lmax, p.avoid_drive);
+      if (p.phase != last_phase) {
+        if (p.phase == 1) {  // what is nearest when the grasp starts: this peg (c), another (o), a wall (w)
+          ++attempts;
+          double gap = 9;
+          int near = -1;
+          for (std::size_t j = 0; j < objects.size(); ++j) {
+            if (!objects[j].present) continue;
+            const double g = std::hypot(objects[j].x - pose.x, objects[j].y - pose.y) -
+                             0.5 * w.kinds()[objects[j].kind].diameter;
+            if (g < gap) gap = g, near = static_cast<int>(j);
+          }
+          const double wall = std::min({pose.x, pose.y, size - pose.x, size - pose.y});
+          chain += wall < gap ? 'w' : near == current ? 'c' : 'o';
+        }
+        if (p.phase == 2) ++lowered;
+        if (chain.size() < 40) chain += std::to_string(p.phase);
+      }
+    }
+    last_phase = p.phase;
+    // the harness takes a lifted peg one step after the lift (take_delay 1); SMM_ENC_TAKE_DELAY=k takes it after k
+    // more steps lifted, so that the model receives at least one observation with the weight on
+    lifted_steps = w.held_object() >= 0 && w.held_object_lifted() ? lifted_steps + 1 : 0;
+    if (lifted_steps > take_delay) {
+      lifted_steps = 0;
+      w.take_held_object();
+      if (current >= 0) close("lifted", true);
+    }
+  }
+  for (int ph = 0; ph < 3; ++ph)
+    for (int k = 0; k < 2; ++k)
+      if (stats[ph][k][0] + stats[ph][k][1])
+        std::printf("phase %d %s: grasped %d of %d\n", ph, w.kinds()[k].name.c_str(), stats[ph][k][1],
+                    stats[ph][k][0] + stats[ph][k][1]);
+}

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < w.kinds().size(); ++k) done = done && measured[k] >= e.run.measure_encounters;
     if (done) ++phase, m.set_learning(true), std::fill(measured, measured + 8, 0);
   };
-  // SMM_ENC_TRACE=FROM:TO prints every step in that range
+  // SMM_ENC_TRACE=FROM:TO prints every step in that range (SMM_ENC_OUTPUTS=1: also each process's output)
   long trace_from = -1, trace_to = -1;
   const int take_delay = std::getenv("SMM_ENC_TAKE_DELAY") ? std::atoi(std::getenv("SMM_ENC_TAKE_DELAY")) : 1;
   int lifted_steps = 0;
@@ -100,6 +100,12 @@ int main(int argc, char** argv) {
                   step, current, pose.x, pose.y, pose.heading, obs.ir[0], obs.ir[1], obs.ir[2], obs.ir[3], obs.ir[4],
                   obs.ir[5], p.circling, p.direction, p.q, p.avoid_drive, p.phase, obs.arm, obs.gripper, obs.barrier,
                   obs.weight, cmd.wheel_speed[0], cmd.wheel_speed[1]);
+      if (std::getenv("SMM_ENC_OUTPUTS")) {  // each process's (left right) contribution
+        const auto& o = m.outputs();
+        std::printf("    fwd %+.3f %+.3f avoid %+.3f %+.3f turn %+.3f %+.3f leave %+.3f %+.3f nest %+.3f %+.3f grasp %+.3f %+.3f\n",
+                    o.forward.left, o.forward.right, o.avoid.left, o.avoid.right, o.turn.left, o.turn.right,
+                    o.leave.left, o.leave.right, o.nest.left, o.nest.right, o.grasp.left, o.grasp.right);
+      }
     }
     w.step(cmd);
     const auto pose = w.robot_pose();

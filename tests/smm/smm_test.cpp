@@ -590,3 +590,23 @@ TEST(SmmModel, SameSeedAndObservationsGiveIdenticalCommands) {
   EXPECT_EQ(run(42), run(42));
   EXPECT_NE(run(42), run(43));  // the seed draws the initial map
 }
+
+// the frontal deadlock of the 50-trial run (trial 12, step 5500: peg front-left, wall ahead; both
+// diagonal sensors on, forward drive cancelled, left / right turns cancelling): with the stall
+// reaction the robot turns on the spot away from the more proximal (left) side; without, it stays
+TEST(SmmModel, FrontalDeadlockBecomesAnEscapeTurn) {
+  const robot::Observation a = obs_with_ir({0, 324, 144, 278, 147, 0});
+  const robot::Observation b = obs_with_ir({0, 452, 119, 234, 165, 0});
+  for (int stall : {0, 30}) {
+    SmmParams p = defaults();
+    p.stall_steps = stall;
+    SmmModel m(p, 1);
+    double most_right = 0;
+    for (int k = 0; k < 120; ++k) {
+      const robot::Command c = m.step(k % 2 ? b : a);
+      most_right = std::max(most_right, c.wheel_speed[0] - c.wheel_speed[1]);
+    }
+    if (stall == 0) EXPECT_LT(most_right, 0.04);
+    else EXPECT_GT(most_right, 0.05);
+  }
+}

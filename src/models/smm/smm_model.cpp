@@ -119,6 +119,30 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   lifted_ = phase_ == GraspPhase::carry ? weight_now : 0.0;
   outputs_.forward = move_forward(p_);
   outputs_.avoid = avoid_obstacle(p_, x);
+  // DEVIATION [S] 2.2 (model.stall_steps): no-progress reaction of avoid obstacle, from the model's own
+  // commands and the front sensors: a frontal deadlock (forward drive cancelled, left / right turns
+  // cancelling, something ahead) becomes a short committed turn on the spot, away from the side with
+  // more proximity (paper silent; docs/model-smm.md, "Step-cap traps (05:05 UTC)")
+  if (p_.stall_steps > 0) {
+    const double side = (p_.avoid_lateral_weight * x[5] + p_.avoid_diagonal_weight * x[4] + x[3]) -
+                        (p_.avoid_lateral_weight * x[0] + p_.avoid_diagonal_weight * x[1] + x[2]);
+    const double k = std::min(1.0, dt / 1.0);  // 1 s low pass
+    stall_side_ += k * (side - stall_side_);
+    stall_front_ += k * (std::max(x[2], x[3]) - stall_front_);
+    if (escape_left_ > 0) {
+      --escape_left_;
+      outputs_.avoid += turn_left(escape_dir_ * p_.stall_turn);
+    } else if (moving_freely && stall_front_ > p_.stall_front && std::fabs(stall_forward_) < p_.stall_speed &&
+               std::fabs(stall_omega_) < p_.stall_speed) {
+      if (++stall_count_ >= p_.stall_steps) {
+        stall_count_ = 0;
+        escape_left_ = p_.stall_escape_steps;
+        escape_dir_ = stall_side_ >= 0 ? 1.0 : -1.0;  // more on the right -> turn left
+      }
+    } else {
+      stall_count_ = 0;
+    }
+  }
   outputs_.leave = leave_object(p_, avoid_drive_, contact_left_, contact_right_);
   outputs_.turn = turn_towards_object(p_, x, contact_left_, contact_right_);
   {  // DEVIATION [S] 2.3: the avoid drive (moving on) inhibits turn towards object
@@ -163,6 +187,11 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   const Wheels s = outputs_.sum();
   for (int k = p_.smm_history - 1; k > 0; --k) omega_[k] = omega_[k - 1];
   omega_[0] = static_cast<float>(s.left - s.right);
+  {
+    const double k = std::min(1.0, dt / 1.0);
+    stall_forward_ += k * (0.5 * (s.left + s.right) - stall_forward_);
+    stall_omega_ += k * ((s.left - s.right) - stall_omega_);
+  }
 
   robot::Command cmd;
   cmd.wheel_speed = {s.left, s.right};

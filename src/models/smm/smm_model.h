@@ -104,6 +104,13 @@ class SmmModel {
   double turn_persistence_ = 0;  // m/s, low-passed signed turn output of turn towards object
   double q_ = 0;                 // grasp quantity
   double avoid_drive_ = 0;       // L
+  double stall_forward_ = 0;     // m/s, low-passed mean wheel command (stall detector)
+  double stall_omega_ = 0;       // m/s, low-passed omega command
+  double stall_front_ = 0;       // low-passed max(x2, x3)
+  double stall_side_ = 0;        // low-passed (right - left) proximity, picks the escape direction
+  int stall_count_ = 0;          // steps stalled
+  int escape_left_ = 0;          // steps of escape turn still to run
+  double escape_dir_ = 0;        // +1 = turn left
   double fail_value_ = 0;        // F, value of a failed lift (event with memory)
   double value_ = 0;             // v, weight value system (with memory)
   GraspPhase phase_ = GraspPhase::free;

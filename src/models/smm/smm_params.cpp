@@ -43,6 +43,26 @@ ParamTable<SmmParams> build() {
          "smoothly (tanh)");
 
   // turn towards object
+  t.integer("model.stall_steps", &P::stall_steps, 30, Bounds::at_least(0), "steps",
+             "DEVIATION [S] (paper silent): when the model's own wheel command, low-passed over 1 s, has had "
+             "neither forward speed nor turn (both below stall_speed) for this many steps while moving freely, "
+             "avoid obstacle turns on the spot (stall_turn) for stall_escape_steps, away from the side with more "
+             "proximity. Removes the frontal deadlock of the 50-trial run (wall / peg+wall / two pegs seen by "
+             "both diagonal sensors: forward_speed - turn_slowdown - avoid_brake x ~ 0 and the left/right turns "
+             "cancel, noise flipping the head-on tie-break); 0 = off");
+  t.real("model.stall_speed", &P::stall_speed, 0.004, Bounds::above(0), "m/s",
+         "stall detector threshold on the size of the low-passed mean wheel command and of the low-passed "
+         "omega; circling a peg runs at ~0.01 m/s forward, a frontal deadlock below 0.002");
+  t.real("model.stall_front", &P::stall_front, 0.1, Bounds::closed(0, 1), "fraction of 1023",
+         "the stall counts only with something ahead (1 s low-passed max of the front sensors 2, 3 above this; "
+         "0.15-0.3 in the deadlocks): a robot stopped beside a single peg (lateral contact only, "
+         "SmmWorldCircling) keeps it");
+  t.integer("model.stall_escape_steps", &P::stall_escape_steps, 8, Bounds::at_least(1), "steps",
+             "duration of the escape turn: 8 x 0.1 s at stall_turn ~ 0.9 rad, enough to take the obstacle off "
+             "the front sensors and keep a peg on the lateral one (30 steps, ~3.4 rad, made the robot leave a "
+             "single peg it had stopped beside: SmmWorldCircling failed)");
+  t.real("model.stall_turn", &P::stall_turn, 0.03, Bounds::at_least(0), "m/s",
+         "escape turn per wheel (= forward_speed): ~1.1 rad/s on the spot");
   t.real("model.turn_gain", &P::turn_gain, 0.12, Bounds::at_least(0), "m/s",
          "turn towards the side of a lateral contact in proportion to (setpoint - reading); at a lost "
          "contact this turns with about 0.036 m/s per wheel, the curvature of circling a 1.5-3 cm peg");

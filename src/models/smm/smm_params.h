@@ -27,6 +27,11 @@ struct SmmParams {
   double avoid_diagonal_weight = 0;  // 1, weight of sensors 1 / 4
   double avoid_tie_bias = 0;         // 1, preferred turn when head on (+ = left)
   double avoid_tie_width = 0;        // 1, proximity difference that decides the head-on turn
+  int stall_steps = 0;               // steps of no commanded motion before the escape turn (0 = off)
+  double stall_speed = 0;            // m/s, |low-passed forward| and |low-passed omega| below this = stalled
+  double stall_front = 0;            // fraction of 1023, low-passed front proximity needed to count as stalled
+  int stall_escape_steps = 0;        // steps of the escape turn
+  double stall_turn = 0;             // m/s per wheel, escape turn on the spot
 
   // turn towards object
   double turn_gain = 0;             // m/s per unit setpoint error

@@ -58,14 +58,14 @@ TEST(SmmWorldCircling, KeepsALateralSensorOnAndGoesRound) {
       const double gap = std::hypot(pose.x - w.objects()[0].x, pose.y - w.objects()[0].y) - 0.0275 - r;
       std::printf("%s peg on the %s: lateral on %d/%d steps, turned %.1f rad, mean omega %.4f m/s, final gap %.3f m\n",
                   kind ? "large" : "small", side > 0 ? "left " : "right", on, steps, turned, omega_sum / steps, gap);
-      // measured with the defaults: 381-400/400 lateral contact; turned 2.4-7.0 rad in 40 s. With the
+      // measured with the defaults: 381-400/400 lateral contact; turned 5.3-7.5 rad in 40 s. With the
       // slow contact speed of 13 Dec (forward_speed 0.03, turn_slowdown 0.02: ~0.01 m/s along the
-      // peg) the robot goes round less than once in 40 s and in 3 of these 4 cases then stops beside
-      // the peg (turned the same after 120 s); forward_speed 0.04 / turn_slowdown 0.01 went round
-      // 3-4.3 times, 0.03 / 0.01 6-8 times in 120 s, but grasped fewer pegs in the harness
-      // (docs/model-smm.md, "Work of 13 Dec 04:15-05:15 UTC"). Known regression, kept as a floor.
+      // peg) the robot goes round about once in 40 s; without the stall reaction (stall_steps 0) it
+      // then stopped beside the peg in 3 of these 4 cases (2.4-7.0 rad). forward_speed 0.04 /
+      // turn_slowdown 0.01 went round 2.5 times (15.7 rad) but grasped fewer pegs in the harness
+      // (docs/model-smm.md, "Work of 13 Dec 04:15-05:15 UTC"). Known regression.
       EXPECT_GT(on, 0.85 * steps);
-      EXPECT_GT(side * turned, 2.0);  // was 2.5 turns (15.7 rad) with the old defaults
+      EXPECT_GT(side * turned, 4.5);
       EXPECT_LT(gap, 0.03);                    // still beside the peg at the end
     }
   }

@@ -147,7 +147,7 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
   auto value = [&](const std::string& measure, const std::string& peg, const std::string& phase, Stat& s) {
     for (std::size_t i = 0; i < t.rows.size(); ++i)
       if (t.rows[i][0] == measure && t.rows[i][1] == peg && t.rows[i][2] == phase) {
-        s.mean = t.number(i, "mean"), s.sd = t.number(i, "sd"), s.n = static_cast<int>(run.ok_trial_ids().size());  // table1.csv averages ok trials
+        s.mean = t.number(i, "mean"), s.sd = t.number(i, "sd"), s.n = static_cast<int>(run.trial_ids(true).size());  // table1.csv averages ok trials
         return;
       }
   };
@@ -209,7 +209,7 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
     return either.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(either.size());
   };
   std::vector<double> before, after;
-  for (const auto trial : run.ok_trial_ids()) before.push_back(overlap(trial, "before")), after.push_back(overlap(trial, "after"));
+  for (const auto trial : run.trial_ids(true)) before.push_back(overlap(trial, "before")), after.push_back(overlap(trial, "after"));
   const auto sb5 = stat(before), sa5 = stat(after);
   out.push_back({"Fig 5", "SMM winners of small and large pegs overlap before (Jaccard >= 0.3) and little after (<= 0.15)",
                  "indistinguishable -> four distinct clusters",

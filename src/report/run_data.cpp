@@ -22,19 +22,12 @@ double Table::number(std::size_t row, const std::string& name) const { return st
 
 const Table& RunData::table(const std::string& file) const { return tables.at(file); }
 
-std::vector<std::int64_t> RunData::trial_ids() const {
-  std::vector<std::int64_t> ids;
-  const auto& t = table("trials.csv");
-  for (std::size_t i = 0; i < t.rows.size(); ++i) ids.push_back(static_cast<std::int64_t>(t.number(i, "trial")));
-  return ids;
-}
-
-std::vector<std::int64_t> RunData::ok_trial_ids() const {
+std::vector<std::int64_t> RunData::trial_ids(bool ok_only) const {
   std::vector<std::int64_t> ids;
   const auto& t = table("trials.csv");
   const int status = t.column("status");
   for (std::size_t i = 0; i < t.rows.size(); ++i)
-    if (t.rows[i][status] == "ok") ids.push_back(static_cast<std::int64_t>(t.number(i, "trial")));
+    if (!ok_only || t.rows[i][status] == "ok") ids.push_back(static_cast<std::int64_t>(t.number(i, "trial")));
   return ids;
 }
 

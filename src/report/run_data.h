@@ -24,8 +24,8 @@ struct RunData {
   std::string version;
   std::map<std::string, Table> tables;  // file name -> table
   const Table& table(const std::string& file) const;
-  std::vector<std::int64_t> trial_ids() const;     // from trials.csv
-  std::vector<std::int64_t> ok_trial_ids() const;  // those with status ok (the ones summary tables average)
+  // from trials.csv; ok_only: those with status ok (the ones the summary tables average)
+  std::vector<std::int64_t> trial_ids(bool ok_only = false) const;
 };
 
 // Reads the run folder; a missing file is BadInput naming it.

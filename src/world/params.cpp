@@ -109,6 +109,14 @@ const ParamTable<WorldParams>& world_param_table() {
         .real("physics.upright_tolerance", &P::upright_tolerance, 0.5, Bounds::closed(0, 1.2), "rad",
               "cylinders tilted less than this get 4 rim-point floor contacts (ODE's own collider gives 1 "
               "contact beyond 4.5e-4 rad and resting cylinders rock and topple)")
+        .boolean("physics.rest_arm", &P::rest_arm, true,
+                 "an arm-gripper at rest (at its commanded pose for physics.autodisable_steps substeps, open, "
+                 "untouched) rides on the chassis as one body until a command or a contact moves it: the robot "
+                 "island loses 3 bodies and 3 motorised joints, the dense LCP ~2.5x smaller (docs/world.md)")
+        .real("physics.rest_arm_angle", &P::rest_arm_angle, 0.01, Bounds::closed(0, 0.2), "rad",
+              "the arm counts as at rest within this of its commanded angle (0.6 degrees)")
+        .real("physics.rest_finger_gap", &P::rest_finger_gap, 0.0002, Bounds::closed(0, 0.005), "m",
+              "the fingers count as at rest within this of their commanded travel")
         // robot
         .boolean("robot.start_random", &P::start_random, true,
                  "seeded random start pose; false = robot.start_x/y/heading")

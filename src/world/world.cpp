@@ -64,6 +64,7 @@ struct Tag {
   Part part;
   int index;  // object index, wheel / finger side (0 left, 1 right)
 };
+bool is_arm_part(Part p) { return p == Part::arm || p == Part::finger; }
 bool is_robot(Part p) { return p == Part::chassis || p == Part::caster || p == Part::wheel || p == Part::arm || p == Part::finger; }
 }  // namespace
 
@@ -116,6 +117,15 @@ struct World::Impl {
   int held = -1;
   double grip_raw = 0;
   std::array<int, 2> touch{{-1, -1}};  // object each finger touches in this substep
+
+  // resting arm-gripper (physics.rest_arm): arm and fingers disabled, carried with the chassis
+  bool resting = false;
+  int rest_count = 0;          // substeps the arm-gripper has been at rest
+  bool parts_touched = false;  // a contact on the arm, hand or a finger in this substep
+  double rest_arm_target = 0, rest_finger_target = 0;
+  std::array<double[3], 3> rest_offset{};  // part positions in the chassis frame
+  std::array<dMatrix3, 3> rest_rotation{}; // part rotations relative to the chassis
+  dMass chassis_mass{};
 
   // commands held during a control step
   std::array<double, 2> wheel_omega{};  // rad/s
@@ -234,7 +244,7 @@ struct World::Impl {
   void build_robot(Pose start) {
     using namespace geometry;
     const double wr = p.wheel_radius;
-    const double chassis_mass = p.body_mass + p.turret_mass;
+    const double chassis_kg = p.body_mass + p.turret_mass;
     dMatrix3 Rh;
     rot_z(Rh, start.heading);
     // robot frame -> world
@@ -259,8 +269,9 @@ struct World::Impl {
     chassis = dBodyCreate(world);
     {
       dMass m;
-      dMassSetCylinderTotal(&m, chassis_mass, 3, kBodyRadius, kChassisHeight);
+      dMassSetCylinderTotal(&m, chassis_kg, 3, kBodyRadius, kChassisHeight);
       dBodySetMass(chassis, &m);
+      chassis_mass = m;
       const double c[3] = {0, 0, kChassisBottom + kChassisHeight / 2};
       place(chassis, c, I);
       chassis_geom = dCreateCylinder(space, kBodyRadius, kChassisHeight);
@@ -454,7 +465,8 @@ struct World::Impl {
       const bool awake1 = dBodyIsEnabled(b1);
       if (b == Part::ground && !awake1) return;  // asleep on the floor: not simulated, no contacts needed
       if (!b_static) {
-        const bool awake2 = dBodyIsEnabled(b2);
+        const bool resting_part = resting && is_arm_part(b);  // disabled, but moving with the robot
+        const bool awake2 = resting_part || dBodyIsEnabled(b2);
         if (!awake1 && !awake2) return;  // both asleep
         // wake a sleeping object now, in the pair pass, so the floor pass (run after it) gives it
         // its floor contacts in this same substep (PITFALLS: woken bodies without them fall through)
@@ -462,7 +474,7 @@ struct World::Impl {
           dContactGeom probe[1];
           if (dCollide(g1, g2, 1, probe, sizeof(dContactGeom)) > 0) {
             dBodyEnable(b1);
-            dBodyEnable(b2);
+            if (!resting_part) dBodyEnable(b2);  // a resting arm wakes in substep(), with its joints
           }
         }
       }
@@ -480,6 +492,7 @@ struct World::Impl {
       n = dCollide(g1, g2, kMaxContacts, &c[0].geom, sizeof(dContact));
     }
     if (n <= 0) return;
+    if (is_arm_part(a) || is_arm_part(b)) parts_touched = true;
     if (a == Part::object && b == Part::finger) touch[t2->index] = t1->index;
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -598,15 +611,97 @@ struct World::Impl {
     }
   }
 
+  // ---------------------------------------------------------------- resting arm-gripper
+  // An arm-gripper at its commanded pose, open and untouched for physics.autodisable_steps substeps
+  // rests: its 3 bodies and 3 joints are disabled and carried rigidly with the chassis, whose mass
+  // takes theirs (inertia about the chassis origin; the centre of mass moves < 2 mm). A new arm or
+  // gripper command, or any contact on the arm, hand or fingers, wakes it before the physics step.
+  std::array<dBodyID, 3> arm_parts() const { return {arm, finger[0], finger[1]}; }
+  std::array<dJointID, 3> arm_joints() const { return {arm_joint, finger_joint[0], finger_joint[1]}; }
+
+  bool arm_at_rest() const {
+    if (held >= 0 || parts_touched) return false;
+    if (std::fabs(dJointGetHingeAngle(arm_joint) - arm_target) > p.rest_arm_angle) return false;
+    for (int i = 0; i < 2; ++i)
+      if (std::fabs(finger_pos(i) - finger_target) > p.rest_finger_gap) return false;
+    return true;
+  }
+
+  void rest_arm() {
+    resting = true;
+    rest_arm_target = arm_target;
+    rest_finger_target = finger_target;
+    const dReal* c = dBodyGetPosition(chassis);
+    const dReal* Rc = dBodyGetRotation(chassis);
+    dMass m = chassis_mass;
+    for (int k = 0; k < 3; ++k) {
+      const dBodyID b = arm_parts()[k];
+      const dReal* q = dBodyGetPosition(b);
+      const double d[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+      dMultiply1_331(rest_offset[k], Rc, d);                         // Rc^T d
+      dMultiply1_333(rest_rotation[k], Rc, dBodyGetRotation(b));     // Rc^T Rb
+      dMass part;
+      dBodyGetMass(b, &part);
+      dMassRotate(&part, rest_rotation[k]);
+      dMassTranslate(&part, rest_offset[k][0], rest_offset[k][1], rest_offset[k][2]);
+      dMassAdd(&m, &part);
+      dBodyDisable(b);
+      dJointDisable(arm_joints()[k]);
+    }
+    m.c[0] = m.c[1] = m.c[2] = 0;  // ODE wants the centre of mass at the body origin
+    dBodySetMass(chassis, &m);
+  }
+
+  void carry_arm() {
+    const dReal* c = dBodyGetPosition(chassis);
+    const dReal* Rc = dBodyGetRotation(chassis);
+    for (int k = 0; k < 3; ++k) {
+      double d[3];
+      dMultiply0_331(d, Rc, rest_offset[k]);
+      dMatrix3 R;
+      dMultiply0_333(R, Rc, rest_rotation[k]);
+      dBodySetPosition(arm_parts()[k], c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+      dBodySetRotation(arm_parts()[k], R);
+    }
+  }
+
+  void wake_arm() {
+    resting = false;
+    rest_count = 0;
+    dBodySetMass(chassis, &chassis_mass);
+    const dReal* c = dBodyGetPosition(chassis);
+    const dReal* v = dBodyGetLinearVel(chassis);
+    const dReal* w = dBodyGetAngularVel(chassis);
+    for (int k = 0; k < 3; ++k) {
+      const dBodyID b = arm_parts()[k];
+      const dReal* q = dBodyGetPosition(b);
+      const double r[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+      dBodySetLinearVel(b, v[0] + w[1] * r[2] - w[2] * r[1], v[1] + w[2] * r[0] - w[0] * r[2],
+                        v[2] + w[0] * r[1] - w[1] * r[0]);
+      dBodySetAngularVel(b, w[0], w[1], w[2]);
+      dBodyEnable(b);
+      dJointEnable(arm_joints()[k]);
+    }
+  }
+
   // one physics substep; returns the vertical force the grasp exerts on the held object (N)
   double substep() {
     drive_motors();
     touch = {-1, -1};
+    parts_touched = false;
     dSpaceCollide(space, this, &near_callback);
     floor_pass();
+    if (resting && (parts_touched || arm_target != rest_arm_target || finger_target != rest_finger_target))
+      wake_arm();
     try_grasp();
     dWorldStep(world, p.dt);
     dJointGroupEmpty(contacts);
+    if (resting) {
+      carry_arm();
+    } else if (p.rest_arm) {
+      rest_count = arm_at_rest() ? rest_count + 1 : 0;
+      if (rest_count >= p.autodisable_steps) rest_arm();
+    }
     for (int i = 0; i < 2; ++i) {
       const double a = dJointGetHingeAngle(wheel_joint[i]);
       wheel_travel[i] += wrap_angle(a - wheel_last_angle[i]);
@@ -730,6 +825,7 @@ struct World::Impl {
 
   // ---------------------------------------------------------------- test helpers
   void place_robot(Pose to) {
+    if (resting) wake_arm();
     const Pose from = robot_pose();
     dMatrix3 Rd;
     rot_z(Rd, to.heading - from.heading);
@@ -778,6 +874,7 @@ const WorldParams& World::params() const { return impl_->p; }
 int World::object_between_fingers() const { return impl_->between; }
 int World::held_object() const { return impl_->held; }
 bool World::held_object_lifted() const { return impl_->held_lifted(); }
+bool World::arm_resting() const { return impl_->resting; }
 long World::steps() const { return impl_->steps; }
 double World::time() const { return impl_->time; }
 const std::array<World::IrBeam, robot::kIrCount>& World::ir_beams() const { return impl_->ir.beam; }
@@ -832,7 +929,7 @@ std::uint64_t World::state_hash() const {
   const robot::Observation& o = w.obs;
   h.value(o.ir).value(o.ambient).value(o.arm).value(o.gripper).value(o.barrier).value(o.conductivity);
   h.value(o.weight).value(o.encoders).value(o.wheel_speed).value(o.eye).value(o.camera).value(o.time);
-  h.value(w.steps).value(w.held);
+  h.value(w.steps).value(w.held).value(w.resting);
   return h.digest();
 }
 

@@ -68,6 +68,9 @@ struct WorldParams {
   double autodisable_angular; // rad/s
   int autodisable_steps;      // substeps
   double upright_tolerance;   // rad, custom 4-rim-point floor contact for cylinders within this tilt
+  bool rest_arm;              // an arm-gripper at rest rides on the chassis as one body
+  double rest_arm_angle;      // rad, arm within this of its commanded angle counts as at rest
+  double rest_finger_gap;     // m, fingers within this of their commanded travel count as at rest
   // robot.*
   bool start_random;          // random start pose (seeded) instead of start_x/y/heading
   double start_x, start_y, start_heading;  // m, m, rad
@@ -156,6 +159,7 @@ class World {
   int object_between_fingers() const;  // index the optical barrier senses, or -1
   int held_object() const;             // index glued in the closed gripper, or -1
   bool held_object_lifted() const;     // held and clear of the floor
+  bool arm_resting() const;            // arm and fingers ride on the chassis (physics.rest_arm)
   void take_held_object();             // "collected": respawn or remove (arena.respawn_collected)
   void place_robot(Pose);              // tests: moves the robot rigidly (arm, fingers, held object)
   void place_object(int index, double x, double y);  // tests: upright at (x, y), at rest

@@ -163,3 +163,64 @@ TEST(Gripper, PegPushedAgainstTheBodyFrontCanBeGripped) {
     EXPECT_EQ(w.held_object_lifted(), diameter < 0.02) << diameter;
   }
 }
+
+// physics.rest_arm: an arm-gripper at rest rides on the chassis, and wakes for a command or a contact
+TEST(RestingArm, RestsWhenStillAndWakesForACommandWithItsReadingsUnchanged) {
+  World w(quiet_params(0.5, 0.5, 0), {}, 1);
+  w.step(drive(0.02, 0.02, 150, 0));
+  EXPECT_FALSE(w.arm_resting());  // the build pose is not the commanded one
+  run(w, drive(0.02, 0.02, 150, 0), 20);
+  ASSERT_TRUE(w.arm_resting());
+  const double arm = w.observation().arm, gripper = w.observation().gripper;
+  run(w, drive(0.03, 0.01, 150, 0), 30);  // driving and turning carries the arm along
+  EXPECT_TRUE(w.arm_resting());
+  EXPECT_NEAR(w.observation().arm, arm, 1e-9);
+  EXPECT_NEAR(w.observation().gripper, gripper, 1e-9);
+  w.step(drive(0.03, 0.01, 150, 100));  // a gripper command wakes it
+  EXPECT_FALSE(w.arm_resting());
+  EXPECT_GT(w.observation().gripper, gripper + 5);
+  run(w, drive(0, 0, 60, 100), 40);  // and an arm command moves it as before
+  EXPECT_NEAR(w.observation().arm, 60, 3);
+}
+
+TEST(RestingArm, AContactOnTheFingersWakesIt) {
+  // the lowered gripper reaches ~4 cm ahead of the centre, beyond the body (2.75 cm): driving at a
+  // wall, the fingers touch it first
+  WorldParams p = quiet_params(0.5, 0.5, 0);
+  World w(p, {}, 1);
+  run(w, drive(0, 0, 255, 0), 30);
+  ASSERT_TRUE(w.arm_resting());
+  int steps = 0;
+  while (w.arm_resting() && steps < 400) {
+    w.step(drive(0.04, 0.04, 255, 0));
+    ++steps;
+  }
+  EXPECT_FALSE(w.arm_resting());
+  const double gap = p.arena_size - w.robot_pose().x;  // centre to wall
+  EXPECT_GT(gap, 0.035);  // woken by the fingers, before the body reached the wall
+  EXPECT_LT(gap, 0.05);
+}
+
+TEST(RestingArm, ChangesTheRobotsPathByLessThanAMillimetrePerMetre) {
+  auto final_pose = [](bool rest) {
+    WorldParams p = quiet_params(0.3, 0.3, 0.4);
+    p.rest_arm = rest;
+    World w(p, {}, 1);
+    double travelled = 0;
+    Pose last = w.robot_pose();
+    int resting = 0;
+    for (long s = 0; s < 300; ++s) {
+      w.step(scripted_command(s));
+      resting += w.arm_resting();
+      const Pose now = w.robot_pose();
+      travelled += std::hypot(now.x - last.x, now.y - last.y);
+      last = now;
+    }
+    if (rest) EXPECT_GT(resting, 290);
+    return std::array<double, 4>{last.x, last.y, last.heading, travelled};
+  };
+  const auto on = final_pose(true), off = final_pose(false);
+  EXPECT_GT(off[3], 0.5);
+  EXPECT_LT(std::hypot(on[0] - off[0], on[1] - off[1]), 0.001 * off[3]);
+  EXPECT_LT(std::fabs(wrap(on[2] - off[2])), 0.01);
+}

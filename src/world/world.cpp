@@ -64,7 +64,6 @@ struct Tag {
   Part part;
   int index;  // object index, wheel / finger side (0 left, 1 right)
 };
-bool is_arm_part(Part p) { return p == Part::arm || p == Part::finger; }
 bool is_robot(Part p) { return p == Part::chassis || p == Part::caster || p == Part::wheel || p == Part::arm || p == Part::finger; }
 }  // namespace
 
@@ -118,14 +117,21 @@ struct World::Impl {
   double grip_raw = 0;
   std::array<int, 2> touch{{-1, -1}};  // object each finger touches in this substep
 
-  // resting arm-gripper (physics.rest_arm): arm and fingers disabled, carried with the chassis
-  bool resting = false;
-  int rest_count = 0;          // substeps the arm-gripper has been at rest
-  bool parts_touched = false;  // a contact on the arm, hand or a finger in this substep
-  double rest_arm_target = 0, rest_finger_target = 0;
-  std::array<double[3], 3> rest_offset{};  // part positions in the chassis frame
-  std::array<dMatrix3, 3> rest_rotation{}; // part rotations relative to the chassis
-  dMass chassis_mass{};
+  // resting parts (physics.rest_arm): the fingers on the arm, the arm (with them) on the chassis
+  struct Rest {
+    std::array<dBodyID, 2> parts{};  // the first n are used
+    std::array<dJointID, 2> joints{};
+    int n = 0;
+    dBodyID carrier = nullptr;
+    bool on = false;
+    int count = 0;       // substeps the parts have been still
+    double target = 0;   // the command they rest at
+    dMass carrier_mass{};  // the carrier's mass without them
+    std::array<double[3], 2> offset{};   // part positions in the carrier's frame
+    std::array<dMatrix3, 2> rotation{};  // part rotations relative to the carrier
+  };
+  Rest finger_rest, arm_rest;
+  bool arm_touched = false, fingers_touched = false;  // contacts in this substep
 
   // commands held during a control step
   std::array<double, 2> wheel_omega{};  // rad/s
@@ -271,7 +277,6 @@ struct World::Impl {
       dMass m;
       dMassSetCylinderTotal(&m, chassis_kg, 3, kBodyRadius, kChassisHeight);
       dBodySetMass(chassis, &m);
-      chassis_mass = m;
       const double c[3] = {0, 0, kChassisBottom + kChassisHeight / 2};
       place(chassis, c, I);
       chassis_geom = dCreateCylinder(space, kBodyRadius, kChassisHeight);
@@ -384,6 +389,14 @@ struct World::Impl {
       dJointSetSliderParam(finger_joint[i], dParamFMax, p.gripper_force);
     }
     arm_target = 0;  // hold the build pose until the first command
+    finger_rest.parts = {finger[0], finger[1]};
+    finger_rest.joints = {finger_joint[0], finger_joint[1]};
+    finger_rest.n = 2;
+    finger_rest.carrier = arm;
+    arm_rest.parts = {arm, nullptr};
+    arm_rest.joints = {arm_joint, nullptr};
+    arm_rest.n = 1;
+    arm_rest.carrier = chassis;
   }
 
   ~Impl() {
@@ -465,7 +478,8 @@ struct World::Impl {
       const bool awake1 = dBodyIsEnabled(b1);
       if (b == Part::ground && !awake1) return;  // asleep on the floor: not simulated, no contacts needed
       if (!b_static) {
-        const bool resting_part = resting && is_arm_part(b);  // disabled, but moving with the robot
+        // a resting part is disabled but moves with the robot
+        const bool resting_part = (b == Part::finger && finger_rest.on) || (b == Part::arm && arm_rest.on);
         const bool awake2 = resting_part || dBodyIsEnabled(b2);
         if (!awake1 && !awake2) return;  // both asleep
         // wake a sleeping object now, in the pair pass, so the floor pass (run after it) gives it
@@ -492,7 +506,8 @@ struct World::Impl {
       n = dCollide(g1, g2, kMaxContacts, &c[0].geom, sizeof(dContact));
     }
     if (n <= 0) return;
-    if (is_arm_part(a) || is_arm_part(b)) parts_touched = true;
+    if (a == Part::arm || b == Part::arm) arm_touched = true;
+    if (a == Part::finger || b == Part::finger) fingers_touched = true;
     if (a == Part::object && b == Part::finger) touch[t2->index] = t1->index;
     for (int i = 0; i < n; ++i) {
       c[i].surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
@@ -612,75 +627,92 @@ struct World::Impl {
   }
 
   // ---------------------------------------------------------------- resting arm-gripper
-  // An arm-gripper at its commanded pose, open and untouched for physics.autodisable_steps substeps
-  // rests: its 3 bodies and 3 joints are disabled and carried rigidly with the chassis, whose mass
-  // takes theirs (inertia about the chassis origin; the centre of mass moves < 2 mm). A new arm or
-  // gripper command, or any contact on the arm, hand or fingers, wakes it before the physics step.
-  std::array<dBodyID, 3> arm_parts() const { return {arm, finger[0], finger[1]}; }
-  std::array<dJointID, 3> arm_joints() const { return {arm_joint, finger_joint[0], finger_joint[1]}; }
-
-  bool arm_at_rest() const {
-    if (held >= 0 || parts_touched) return false;
-    if (std::fabs(dJointGetHingeAngle(arm_joint) - arm_target) > p.rest_arm_angle) return false;
-    for (int i = 0; i < 2; ++i)
-      if (std::fabs(finger_pos(i) - finger_target) > p.rest_finger_gap) return false;
-    return true;
-  }
-
-  void rest_arm() {
-    resting = true;
-    rest_arm_target = arm_target;
-    rest_finger_target = finger_target;
-    const dReal* c = dBodyGetPosition(chassis);
-    const dReal* Rc = dBodyGetRotation(chassis);
-    dMass m = chassis_mass;
-    for (int k = 0; k < 3; ++k) {
-      const dBodyID b = arm_parts()[k];
-      const dReal* q = dBodyGetPosition(b);
+  // Fingers at their commanded travel and untouched for physics.autodisable_steps substeps rest on
+  // the arm; an arm at its commanded angle, untouched, with the fingers resting, rests on the
+  // chassis. Resting parts' bodies and joints are disabled and carried rigidly by their carrier,
+  // which takes their mass and inertia (about its origin; their weight is applied where they are).
+  // A changed command or any contact wakes them before the physics step.
+  void rest(Rest& r, double target) {
+    r.on = true;
+    r.target = target;
+    dBodyGetMass(r.carrier, &r.carrier_mass);
+    dMass m = r.carrier_mass;
+    const dReal* c = dBodyGetPosition(r.carrier);
+    const dReal* Rc = dBodyGetRotation(r.carrier);
+    for (int k = 0; k < r.n; ++k) {
+      const dReal* q = dBodyGetPosition(r.parts[k]);
       const double d[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
-      dMultiply1_331(rest_offset[k], Rc, d);                         // Rc^T d
-      dMultiply1_333(rest_rotation[k], Rc, dBodyGetRotation(b));     // Rc^T Rb
+      dMultiply1_331(r.offset[k], Rc, d);                                // Rc^T d
+      dMultiply1_333(r.rotation[k], Rc, dBodyGetRotation(r.parts[k]));  // Rc^T Rb
       dMass part;
-      dBodyGetMass(b, &part);
-      dMassRotate(&part, rest_rotation[k]);
-      dMassTranslate(&part, rest_offset[k][0], rest_offset[k][1], rest_offset[k][2]);
+      dBodyGetMass(r.parts[k], &part);
+      dMassRotate(&part, r.rotation[k]);
+      dMassTranslate(&part, r.offset[k][0], r.offset[k][1], r.offset[k][2]);
       dMassAdd(&m, &part);
-      dBodyDisable(b);
-      dJointDisable(arm_joints()[k]);
+      dBodyDisable(r.parts[k]);
+      dJointDisable(r.joints[k]);
     }
     m.c[0] = m.c[1] = m.c[2] = 0;  // ODE wants the centre of mass at the body origin
-    dBodySetMass(chassis, &m);
+    dBodySetMass(r.carrier, &m);
   }
 
-  void carry_arm() {
-    const dReal* c = dBodyGetPosition(chassis);
-    const dReal* Rc = dBodyGetRotation(chassis);
-    for (int k = 0; k < 3; ++k) {
+  void carry(const Rest& r) {
+    const dReal* c = dBodyGetPosition(r.carrier);
+    const dReal* Rc = dBodyGetRotation(r.carrier);
+    for (int k = 0; k < r.n; ++k) {
       double d[3];
-      dMultiply0_331(d, Rc, rest_offset[k]);
+      dMultiply0_331(d, Rc, r.offset[k]);
       dMatrix3 R;
-      dMultiply0_333(R, Rc, rest_rotation[k]);
-      dBodySetPosition(arm_parts()[k], c[0] + d[0], c[1] + d[1], c[2] + d[2]);
-      dBodySetRotation(arm_parts()[k], R);
+      dMultiply0_333(R, Rc, r.rotation[k]);
+      dBodySetPosition(r.parts[k], c[0] + d[0], c[1] + d[1], c[2] + d[2]);
+      dBodySetRotation(r.parts[k], R);
     }
   }
 
-  void wake_arm() {
-    resting = false;
-    rest_count = 0;
-    dBodySetMass(chassis, &chassis_mass);
-    const dReal* c = dBodyGetPosition(chassis);
-    const dReal* v = dBodyGetLinearVel(chassis);
-    const dReal* w = dBodyGetAngularVel(chassis);
-    for (int k = 0; k < 3; ++k) {
-      const dBodyID b = arm_parts()[k];
+  void wake(Rest& r) {
+    r.on = false;
+    r.count = 0;
+    dBodySetMass(r.carrier, &r.carrier_mass);
+    const dReal* c = dBodyGetPosition(r.carrier);
+    const dReal* v = dBodyGetLinearVel(r.carrier);
+    const dReal* w = dBodyGetAngularVel(r.carrier);
+    for (int k = 0; k < r.n; ++k) {
+      const dReal* q = dBodyGetPosition(r.parts[k]);
+      const double d[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+      dBodySetLinearVel(r.parts[k], v[0] + w[1] * d[2] - w[2] * d[1], v[1] + w[2] * d[0] - w[0] * d[2],
+                        v[2] + w[0] * d[1] - w[1] * d[0]);
+      dBodySetAngularVel(r.parts[k], w[0], w[1], w[2]);
+      dBodyEnable(r.parts[k]);
+      dJointEnable(r.joints[k]);
+    }
+  }
+
+  // the resting parts' weight where they are, instead of at their carrier's origin
+  void weigh_resting_parts() {
+    if (!finger_rest.on) return;
+    const dBodyID carrier = arm_rest.on ? chassis : arm;
+    const dReal* o = dBodyGetPosition(carrier);
+    const double g = 9.81;
+    auto weigh = [&](dBodyID b, double mass) {
       const dReal* q = dBodyGetPosition(b);
-      const double r[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
-      dBodySetLinearVel(b, v[0] + w[1] * r[2] - w[2] * r[1], v[1] + w[2] * r[0] - w[0] * r[2],
-                        v[2] + w[0] * r[1] - w[1] * r[0]);
-      dBodySetAngularVel(b, w[0], w[1], w[2]);
-      dBodyEnable(b);
-      dJointEnable(arm_joints()[k]);
+      dBodyAddForceAtPos(carrier, 0, 0, -mass * g, q[0], q[1], q[2]);
+      dBodyAddForceAtPos(carrier, 0, 0, mass * g, o[0], o[1], o[2]);
+    };
+    for (dBodyID f : finger) weigh(f, p.finger_mass);
+    if (arm_rest.on) weigh(arm, p.arm_mass);
+  }
+
+  void update_rest() {
+    if (!p.rest_arm || held >= 0) return;
+    if (!finger_rest.on) {
+      const bool still = !fingers_touched && std::fabs(finger_pos(0) - finger_target) <= p.rest_finger_gap &&
+                         std::fabs(finger_pos(1) - finger_target) <= p.rest_finger_gap;
+      finger_rest.count = still ? finger_rest.count + 1 : 0;
+      if (finger_rest.count >= p.autodisable_steps) rest(finger_rest, finger_target);
+    } else if (!arm_rest.on) {
+      const bool still = !arm_touched && std::fabs(dJointGetHingeAngle(arm_joint) - arm_target) <= p.rest_arm_angle;
+      arm_rest.count = still ? arm_rest.count + 1 : 0;
+      if (arm_rest.count >= p.autodisable_steps) rest(arm_rest, arm_target);
     }
   }
 
@@ -688,20 +720,19 @@ struct World::Impl {
   double substep() {
     drive_motors();
     touch = {-1, -1};
-    parts_touched = false;
+    arm_touched = fingers_touched = false;
     dSpaceCollide(space, this, &near_callback);
     floor_pass();
-    if (resting && (parts_touched || arm_target != rest_arm_target || finger_target != rest_finger_target))
-      wake_arm();
+    const bool fingers_wake = finger_rest.on && (fingers_touched || finger_target != finger_rest.target);
+    if (arm_rest.on && (fingers_wake || arm_touched || arm_target != arm_rest.target)) wake(arm_rest);
+    if (fingers_wake) wake(finger_rest);
     try_grasp();
+    weigh_resting_parts();
     dWorldStep(world, p.dt);
     dJointGroupEmpty(contacts);
-    if (resting) {
-      carry_arm();
-    } else if (p.rest_arm) {
-      rest_count = arm_at_rest() ? rest_count + 1 : 0;
-      if (rest_count >= p.autodisable_steps) rest_arm();
-    }
+    if (arm_rest.on) carry(arm_rest);
+    if (finger_rest.on) carry(finger_rest);
+    update_rest();
     for (int i = 0; i < 2; ++i) {
       const double a = dJointGetHingeAngle(wheel_joint[i]);
       wheel_travel[i] += wrap_angle(a - wheel_last_angle[i]);
@@ -825,7 +856,8 @@ struct World::Impl {
 
   // ---------------------------------------------------------------- test helpers
   void place_robot(Pose to) {
-    if (resting) wake_arm();
+    if (arm_rest.on) wake(arm_rest);
+    if (finger_rest.on) wake(finger_rest);
     const Pose from = robot_pose();
     dMatrix3 Rd;
     rot_z(Rd, to.heading - from.heading);
@@ -874,7 +906,8 @@ const WorldParams& World::params() const { return impl_->p; }
 int World::object_between_fingers() const { return impl_->between; }
 int World::held_object() const { return impl_->held; }
 bool World::held_object_lifted() const { return impl_->held_lifted(); }
-bool World::arm_resting() const { return impl_->resting; }
+bool World::arm_resting() const { return impl_->arm_rest.on; }
+bool World::fingers_resting() const { return impl_->finger_rest.on; }
 long World::steps() const { return impl_->steps; }
 double World::time() const { return impl_->time; }
 const std::array<World::IrBeam, robot::kIrCount>& World::ir_beams() const { return impl_->ir.beam; }
@@ -929,7 +962,7 @@ std::uint64_t World::state_hash() const {
   const robot::Observation& o = w.obs;
   h.value(o.ir).value(o.ambient).value(o.arm).value(o.gripper).value(o.barrier).value(o.conductivity);
   h.value(o.weight).value(o.encoders).value(o.wheel_speed).value(o.eye).value(o.camera).value(o.time);
-  h.value(w.steps).value(w.held).value(w.resting);
+  h.value(w.steps).value(w.held).value(w.arm_rest.on).value(w.finger_rest.on);
   return h.digest();
 }
 

@@ -159,7 +159,8 @@ class World {
   int object_between_fingers() const;  // index the optical barrier senses, or -1
   int held_object() const;             // index glued in the closed gripper, or -1
   bool held_object_lifted() const;     // held and clear of the floor
-  bool arm_resting() const;            // arm and fingers ride on the chassis (physics.rest_arm)
+  bool arm_resting() const;            // the arm (and the fingers) ride on the chassis (physics.rest_arm)
+  bool fingers_resting() const;        // the fingers ride on the arm
   void take_held_object();             // "collected": respawn or remove (arena.respawn_collected)
   void place_robot(Pose);              // tests: moves the robot rigidly (arm, fingers, held object)
   void place_object(int index, double x, double y);  // tests: upright at (x, y), at rest

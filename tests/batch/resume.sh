@@ -2,7 +2,8 @@
 # Killed with SIGKILL at random moments and started again, a run ends byte-identical to an
 # uninterrupted one; a different configuration over the folder is refused; Ctrl-C exits 130.
 source "$(dirname "$0")/lib.sh"
-longer=(--set experiment.stop_encounters=12 --trials 6 --jobs 2)
+# max_steps 6000: a trial needs 1100-3700 steps for 12 plain encounters (3000 capped one of 6 in Dec)
+longer=(--set experiment.stop_encounters=12 --set experiment.max_steps=6000 --trials 6 --jobs 2)
 t0=$(date +%s%N)
 "$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/whole" --quiet >/dev/null
 whole_ms=$(( ($(date +%s%N) - t0) / 1000000 ))

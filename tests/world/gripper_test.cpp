@@ -201,7 +201,8 @@ TEST(RestingArm, AContactOnTheFingersWakesIt) {
   EXPECT_LT(gap, 0.05);
 }
 
-TEST(RestingArm, ChangesTheRobotsPathByLessThanAMillimetrePerMetre) {
+// measured: 0.007 mm over 0.91 m; 0.1 mm if the resting parts' weight acted at the chassis' origin
+TEST(RestingArm, ChangesTheRobotsPathByLessThanFiftyMicronsPerMetre) {
   auto final_pose = [](bool rest) {
     WorldParams p = quiet_params(0.3, 0.3, 0.4);
     p.rest_arm = rest;
@@ -221,6 +222,29 @@ TEST(RestingArm, ChangesTheRobotsPathByLessThanAMillimetrePerMetre) {
   };
   const auto on = final_pose(true), off = final_pose(false);
   EXPECT_GT(off[3], 0.5);
-  EXPECT_LT(std::hypot(on[0] - off[0], on[1] - off[1]), 0.001 * off[3]);
-  EXPECT_LT(std::fabs(wrap(on[2] - off[2])), 0.01);
+  EXPECT_LT(std::hypot(on[0] - off[0], on[1] - off[1]), 5e-5 * off[3]);
+  EXPECT_LT(std::fabs(wrap(on[2] - off[2])), 1e-4);
+}
+
+TEST(RestingArm, FingersRestOnAMovingArmWhichMovesAsWithoutResting) {
+  auto arm_readings = [](bool rest) {
+    WorldParams p = quiet_params(0.5, 0.5, 0);
+    p.rest_arm = rest;
+    World w(p, {}, 1);
+    std::vector<double> arm;
+    int fingers_resting = 0;
+    for (double target : {255.0, 60.0, 200.0}) {
+      for (int i = 0; i < 30; ++i) {
+        w.step(drive(0.01, 0.01, target, 0));
+        arm.push_back(w.observation().arm);
+        fingers_resting += w.fingers_resting() && !w.arm_resting();
+      }
+    }
+    if (rest) EXPECT_GT(fingers_resting, 30);  // the arm moves with the fingers resting on it
+    return arm;
+  };
+  const auto on = arm_readings(true), off = arm_readings(false);
+  double worst = 0;
+  for (std::size_t i = 0; i < on.size(); ++i) worst = std::max(worst, std::fabs(on[i] - off[i]));
+  EXPECT_LT(worst, 1.0);  // raw units of 0..255; measured 0.33
 }

@@ -126,7 +126,7 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   if (p_.stall_steps > 0) {
     const double side = (p_.avoid_lateral_weight * x[5] + p_.avoid_diagonal_weight * x[4] + x[3]) -
                         (p_.avoid_lateral_weight * x[0] + p_.avoid_diagonal_weight * x[1] + x[2]);
-    const double k = std::min(1.0, dt / 1.0);  // 1 s low pass
+    const double k = std::min(1.0, dt / p_.stall_tau);
     stall_side_ += k * (side - stall_side_);
     stall_front_ += k * (std::max(x[2], x[3]) - stall_front_);
     if (escape_left_ > 0) {
@@ -188,7 +188,7 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   for (int k = p_.smm_history - 1; k > 0; --k) omega_[k] = omega_[k - 1];
   omega_[0] = static_cast<float>(s.left - s.right);
   {
-    const double k = std::min(1.0, dt / 1.0);
+    const double k = std::min(1.0, dt / p_.stall_tau);
     stall_forward_ += k * (0.5 * (s.left + s.right) - stall_forward_);
     stall_omega_ += k * ((s.left - s.right) - stall_omega_);
   }

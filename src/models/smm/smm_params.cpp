@@ -44,7 +44,7 @@ ParamTable<SmmParams> build() {
 
   // turn towards object
   t.integer("model.stall_steps", &P::stall_steps, 30, Bounds::at_least(0), "steps",
-             "DEVIATION [S] (paper silent): when the model's own wheel command, low-passed over 1 s, has had "
+             "DEVIATION [S] (paper silent): when the model's own wheel command, low-passed over stall_tau, has had "
              "neither forward speed nor turn (both below stall_speed) for this many steps while moving freely, "
              "avoid obstacle turns on the spot (stall_turn) for stall_escape_steps, away from the side with more "
              "proximity. Removes the frontal deadlock of the 50-trial run (wall / peg+wall / two pegs seen by "
@@ -54,7 +54,7 @@ ParamTable<SmmParams> build() {
          "stall detector threshold on the size of the low-passed mean wheel command and of the low-passed "
          "omega; circling a peg runs at ~0.01 m/s forward, a frontal deadlock below 0.002");
   t.real("model.stall_front", &P::stall_front, 0.1, Bounds::closed(0, 1), "fraction of 1023",
-         "the stall counts only with something ahead (1 s low-passed max of the front sensors 2, 3 above this; "
+         "the stall counts only with something ahead (stall_tau low-passed max of the front sensors 2, 3 above this; "
          "0.15-0.3 in the deadlocks): a robot stopped beside a single peg (lateral contact only, "
          "SmmWorldCircling) keeps it");
   t.integer("model.stall_escape_steps", &P::stall_escape_steps, 8, Bounds::at_least(1), "steps",
@@ -63,6 +63,10 @@ ParamTable<SmmParams> build() {
              "single peg it had stopped beside: SmmWorldCircling failed)");
   t.real("model.stall_turn", &P::stall_turn, 0.03, Bounds::at_least(0), "m/s",
          "escape turn per wheel (= forward_speed): ~1.1 rad/s on the spot");
+  t.real("model.stall_tau", &P::stall_tau, 1.0, Bounds::above(0), "s",
+         "time constant of the stall detector's low-passes (own wheel command, side and front proximity): "
+         "longer than the ~0.3 s left / right flips of the deadlock's noisy tie-break, shorter than the 3 s "
+         "(stall_steps) it must last");
   t.real("model.turn_gain", &P::turn_gain, 0.12, Bounds::at_least(0), "m/s",
          "turn towards the side of a lateral contact in proportion to (setpoint - reading); at a lost "
          "contact this turns with about 0.036 m/s per wheel, the curvature of circling a 1.5-3 cm peg");

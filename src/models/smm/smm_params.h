@@ -32,6 +32,7 @@ struct SmmParams {
   double stall_front = 0;            // fraction of 1023, low-passed front proximity needed to count as stalled
   int stall_escape_steps = 0;        // steps of the escape turn
   double stall_turn = 0;             // m/s per wheel, escape turn on the spot
+  double stall_tau = 1;              // s, low-pass of the stall detector
 
   // turn towards object
   double turn_gain = 0;             // m/s per unit setpoint error

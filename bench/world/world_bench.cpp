@@ -18,9 +18,11 @@ OdeLibrary ode_library;
 
 // a [H] ([S]: 20 small + 20 large pegs) world that has run 30 s under the scripted commands
 // (objects asleep, robot moving)
-std::unique_ptr<World> warm_world(double dt = 0.01, bool s_arena = false, bool camera = true) {
+std::unique_ptr<World> warm_world(double dt = 0.01, bool s_arena = false, bool camera = true,
+                                  bool rest_arm = true) {
   WorldParams p = default_world_params();
   p.dt = dt;
+  p.rest_arm = rest_arm;
   auto w = std::make_unique<World>(p, s_arena ? default_objects_s() : default_objects_h(), 1);
   w->set_camera(camera);
   for (long s = 0; s < 300; ++s) w->step(scripted_command(s));
@@ -52,12 +54,13 @@ static void BM_ControlStep_S(benchmark::State& state) {
 }
 BENCHMARK(BM_ControlStep_S)->ArgName("camera")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
-// one physics substep of the [H] arena (robot driving + 40 objects, most asleep)
+// one physics substep of the [H] arena (robot driving + 40 objects, most asleep), with the
+// still arm-gripper resting on the chassis (physics.rest_arm, the default) and without
 static void BM_PhysicsSubstep(benchmark::State& state) {
-  auto w = warm_world();
+  auto w = warm_world(0.01, false, true, state.range(0) != 0);
   for (auto _ : state) w->physics_substep_for_benchmark();
 }
-BENCHMARK(BM_PhysicsSubstep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PhysicsSubstep)->ArgName("rest_arm")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 // one physics substep with every object awake (auto-disable off): the cost auto-disable saves
 static void BM_PhysicsSubstep_NoAutoDisable(benchmark::State& state) {

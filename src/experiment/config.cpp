@@ -108,6 +108,10 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
   std::vector<Problem> problems;
   Settings settings;
   if (file) settings = read_settings(*file, problems);
+  std::set<std::string> file_names;  // the object kinds the file names, before --set may replace their entries
+  for (const auto& [key, s] : settings)
+    if (const auto dot = key.find('.', 8); key.rfind("objects.", 0) == 0 && dot != std::string::npos)
+      file_names.insert(key.substr(8, dot - 8));
   for (std::size_t i = 0; i < overrides.size(); ++i)
     apply_override(settings, overrides[i], static_cast<int>(i + 1), problems);
   if (!problems.empty()) throw BadInput(problems);
@@ -127,8 +131,9 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
     e.run.model = std::get<std::string>(*it->second.value);
   }
 
-  // object kinds: every [objects.NAME] table named; none = the model's defaults
-  std::set<std::string> names;
+  // object kinds: the [objects.NAME] tables of the file are the whole set (none = the model's
+  // defaults); --set objects.NAME.KEY changes a kind of that set or adds a new one
+  std::set<std::string> set_names;
   for (const auto& [key, s] : settings) {
     if (key.rfind("objects.", 0) != 0) continue;
     const auto dot = key.find('.', 8);
@@ -136,20 +141,21 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
       problems.push_back({s.where, key, "objects are tables: [objects.NAME] with count, diameter, ..."});
       continue;
     }
-    names.insert(key.substr(8, dot - 8));
+    if (!file_names.count(key.substr(8, dot - 8))) set_names.insert(key.substr(8, dot - 8));
   }
   const auto defaults = model_default_objects(e.run.model);
-  if (names.empty()) {
-    e.objects = defaults;
-  } else {
-    for (const auto& name : names) {
-      auto kind = world::object_kind_table().defaults();
-      for (const auto& d : defaults)
-        if (d.name == name) kind = d;
-      kind.name = name;
-      e.objects.push_back(kind);
-    }
-  }
+  auto default_kind = [&](const std::string& name) {
+    auto kind = world::object_kind_table().defaults();
+    for (const auto& d : defaults)
+      if (d.name == name) kind = d;
+    kind.name = name;
+    return kind;
+  };
+  if (file_names.empty()) e.objects = defaults;
+  for (const auto& name : file_names) e.objects.push_back(default_kind(name));
+  for (const auto& name : set_names)
+    if (std::none_of(e.objects.begin(), e.objects.end(), [&](const auto& k) { return k.name == name; }))
+      e.objects.push_back(default_kind(name));
 
   auto bound = sections(e);
   std::map<std::string, std::pair<Section*, const ParamSpec*>> index;
@@ -290,7 +296,8 @@ void print_section(std::string& out, const Section& sec) {
 
 std::string resolved_toml(const Experiment& e) {
   Experiment copy = e;
-  std::string out = fmt::format("# resolved configuration of {}\n", e.source);
+  std::string out = e.source.empty() ? "# resolved configuration\n"
+                                     : fmt::format("# resolved configuration of {}\n", e.source);
   for (const auto& sec : sections(copy)) print_section(out, sec);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "world/robot_geometry.h"
 #include "world/world.h"
 
 namespace categorize::world {
@@ -226,6 +227,19 @@ void validate(const WorldParams& p, const std::vector<ObjectKind>& kinds) {
       if (auto e = s.check(object_kind_table().get(k, s.key)); !e.empty())
         problems += fmt::format("objects.{}.{}: {}\n", k.name, s.key, e);
   }
+  // random placement jams near 55 % cover (random sequential adsorption of discs): refuse well before
+  double cover = 0;
+  int count = 0;
+  for (const auto& k : kinds) {
+    cover += k.count * geometry::kPi * std::pow(k.diameter / 2 + p.min_spacing / 2, 2);
+    count += k.count;
+  }
+  const double floor = std::pow(std::max(0.0, p.arena_size - 2 * p.wall_margin), 2);
+  if (cover > 0.45 * floor)
+    problems += fmt::format(
+        "objects: {} objects with their arena.min_spacing cover {:.1f} % of the free floor (at most 45 % can be "
+        "placed at random): lower objects.*.count or arena.min_spacing, or raise arena.size\n",
+        count, 100 * cover / std::max(floor, 1e-12));
   if (!problems.empty()) throw std::invalid_argument(problems);
 }
 

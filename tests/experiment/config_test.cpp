@@ -170,6 +170,30 @@ TEST_F(Files, ANewObjectKindStartsFromDefaultsAndAKnownOneFromItsModelDefault) {
   EXPECT_TRUE(e.objects[0].conductive);
 }
 
+TEST_F(Files, SetChangesOrAddsAKindWhileTheFileDefinesTheSet) {
+  // no [objects] in the file (or no file): the model's kinds, changed or extended by --set
+  const auto builtin = load_experiment(std::nullopt, {"objects.plain.count=10", "objects.blue.count=3"});
+  ASSERT_EQ(builtin.objects.size(), 3u);
+  EXPECT_EQ(builtin.objects[0].name, "conductive");
+  EXPECT_EQ(builtin.objects[0].count, 20);
+  EXPECT_EQ(builtin.objects[1].name, "plain");
+  EXPECT_EQ(builtin.objects[1].count, 10);
+  EXPECT_EQ(builtin.objects[2].name, "blue");
+  // a file's [objects.NAME] tables are its whole set
+  write("x.toml", "[objects.plain]\ncount = 7\n");
+  const auto file = load_experiment(fs::path("x.toml"), {"objects.plain.count=8"});
+  ASSERT_EQ(file.objects.size(), 1u);
+  EXPECT_EQ(file.objects[0].count, 8);
+}
+
+TEST_F(Files, AnArenaTooCrowdedForRandomPlacementIsRefused) {
+  write("x.toml", "[objects.plain]\ncount = 200\n[objects.conductive]\ncount = 200\n");
+  EXPECT_EQ(problems("x.toml"),
+            Lines{"x.toml: objects: 400 objects with their arena.min_spacing cover 107.6 % of the free floor (at "
+                  "most 45 % can be placed at random): lower objects.*.count or arena.min_spacing, or raise "
+                  "arena.size"});
+}
+
 TEST_F(Files, ResolvedTomlLoadsBackToTheSameConfiguration) {
   write("x.toml", "[model]\nbeta = 0.55\n[experiment]\ntrials = 2\n");
   const auto e = load_experiment(fs::path("x.toml"));

@@ -87,8 +87,14 @@ TEST(Placement, ALayoutSeedFixesThePlacementButNotTheNoise) {
 
 TEST(Placement, TooCrowdedArenaIsReported) {
   WorldParams p = default_world_params();
-  p.min_spacing = 0.3;
-  EXPECT_THROW(World(p, default_objects_h(), 1), std::runtime_error);
+  p.min_spacing = 0.3;  // 40 objects, each keeping 0.3 m from the next: over 4x the floor
+  try {
+    World w(p, default_objects_h(), 1);
+    ADD_FAILURE() << "a crowded arena was built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("objects: 40 objects with their arena.min_spacing cover"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Placement, RestingObjectsFallAsleep) {

@@ -34,6 +34,22 @@ int print_bad_input(const experiment::BadInput& e) {
   return kBadInput;
 }
 
+// A command-line option that stands for an experiment key is checked by that key's own spec.
+CLI::Validator key_check(const std::string& key) {
+  return CLI::Validator(
+      [key](std::string& text) -> std::string {
+        std::vector<experiment::Problem> problems;
+        experiment::Settings settings;
+        experiment::apply_override(settings, key + "=" + text, 1, problems);
+        if (!problems.empty()) return key + ": " + problems.front().message;
+        const auto& s = settings.begin()->second;
+        const auto problem = s.value ? experiment::run_param_table().find(key)->check(*s.value)
+                                     : std::string("must be an integer");
+        return problem.empty() ? "" : key + ": " + problem;
+      },
+      "", "");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -51,7 +67,7 @@ int main(int argc, char** argv) {
   run->add_option("EXPERIMENT", run_file, "experiment file (TOML); none = the built-in default");
   run->add_option("--trials", options.trials, "number of trials (overrides experiment.trials)")
       ->check(CLI::Range(1, 100000));
-  run->add_option("--seed", options.seed, "base seed (overrides experiment.seed)")->check(CLI::NonNegativeNumber);
+  run->add_option("--seed", options.seed, "base seed (overrides experiment.seed)")->check(key_check("experiment.seed"));
   run->add_option("--jobs,-j", options.jobs, "trials run in parallel (default: all cores)")
       ->check(CLI::Range(1, 1024));
   run->add_option("--out", options.out, "run folder (overrides experiment.output)");
@@ -83,20 +99,22 @@ int main(int argc, char** argv) {
   validate->add_flag("--reference", reference, "print the reference table of every key (markdown) instead");
 
   // tune
-  auto* tune = app.add_subcommand("tune", "Tune numeric keys (default: model alpha, beta, eta, epsilon) with NLopt");
+  auto* tune = app.add_subcommand("tune", "Tune numeric keys with NLopt (default: the model's alpha, beta, eta, epsilon; smm: eta, epsilon)");
   std::string tune_file;
   tuning::TuneOptions tune_options;
   tune->add_option("EXPERIMENT", tune_file, "experiment file (TOML); none = the built-in default");
   tune->add_option("--param", tune_options.params,
                    "a key and its bounds, NAME=LOW:HIGH[:START] (repeatable; default: the model's alpha, beta, eta, "
-                   "epsilon around their defaults)")
+                   "epsilon (smm: eta, epsilon) from half to twice their values)")
       ->expected(1)
       ->allow_extra_args(false)
       ->take_all();
   tune->add_option("--algorithm", tune_options.algorithm, "NLopt algorithm")
       ->check(CLI::IsMember(tuning::algorithm_names()))
       ->capture_default_str();
-  tune->add_option("--max-evals", tune_options.max_evals, "evaluations of the objective")
+  tune->add_option("--max-evals", tune_options.max_evals,
+                   "evaluations of the search, after evaluation 0 (the start point); one revisiting the start point "
+                   "reuses its score")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   tune->add_option("--trials", tune_options.trials, "trials per evaluation (the same seeds at every evaluation)")
@@ -104,7 +122,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   tune->add_option("--objective", tune_options.objective,
                    "reentrant: categorization_error (default), fig7_distance; smm: misgrasp_rate");
-  tune->add_option("--seed", tune_options.seed, "base seed (overrides experiment.seed)")->check(CLI::NonNegativeNumber);
+  tune->add_option("--seed", tune_options.seed, "base seed (overrides experiment.seed)")->check(key_check("experiment.seed"));
   tune->add_option("--jobs,-j", tune_options.jobs, "trials run in parallel (default: all cores)")
       ->check(CLI::Range(1, 1024));
   tune->add_option("--out", tune_options.out, "folder for tune.csv and best.toml (default: out/<name>-tune)");
@@ -134,6 +152,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   snapshot->add_option("--set", sets, "override a key: --set objects.plain.count=5 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
 
+  std::string names;
+  bool known = false;
+  for (const auto* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "categorize: unknown subcommand '%s' (one of: %s; see --help)\n", argv[1], names.c_str());
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -170,6 +198,11 @@ int main(int argc, char** argv) {
     }
     if (*snapshot) {
       const auto e = experiment::load_experiment(optional_path(snapshot_file), sets);
+      std::error_code ec;
+      if (fs::exists(snapshot_out) && !fs::is_directory(snapshot_out))
+        throw experiment::bad_input(snapshot_out, "cannot create the snapshot folder (a file of that name exists)");
+      fs::create_directories(snapshot_out, ec);
+      if (ec) throw experiment::bad_input(snapshot_out, fmt::format("cannot create the snapshot folder ({})", ec.message()));
       const std::uint64_t seed = snapshot_seed >= 0 ? static_cast<std::uint64_t>(snapshot_seed)
                                                     : trial_seed(static_cast<std::uint64_t>(e.run.seed), 0);
       world::World w(e.world, e.objects, seed);

@@ -87,6 +87,31 @@ TEST_F(Cli, VersionNamesTheRevision) {
 
 TEST_F(Cli, NoSubcommandIsBadInput) { EXPECT_EQ(run("").code, 2); }
 
+TEST_F(Cli, AnUnknownSubcommandIsNamed) {
+  const auto r = run("bogus");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.out, "categorize: unknown subcommand 'bogus' (one of: run, merge, validate, tune, report, snapshot; "
+                   "see --help)\n");
+}
+
+TEST_F(Cli, SeedOptionIsCheckedLikeTheKey) {
+  for (const char* sub : {"run", "tune"}) {
+    const auto r = run(fmt::format("{} --seed 9007199254740992 --out out", sub));
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(r.out.rfind("--seed: experiment.seed: 9007199254740992 is out of range (allowed: an integer [0, "
+                          "9007199254740991])\n", 0), 0u) << r.out;
+  }
+  EXPECT_EQ(run("run --seed 18446744073709551616 --out out").code, 2);
+  expect_untouched();
+}
+
+TEST_F(Cli, SnapshotIntoAFileIsBadInput) {
+  std::ofstream("blocker") << "a file\n";
+  const auto r = run("snapshot --out blocker");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_EQ(r.out, "blocker: cannot create the snapshot folder (a file of that name exists)\n");
+}
+
 TEST_F(Cli, BadOptionIsBadInput) {
   const auto r = run("run --trials 0 --out out");
   EXPECT_EQ(r.code, 2) << r.out;

@@ -48,6 +48,7 @@ std::string cumulative_csv(const Experiment& e, const std::vector<TrialResult>& 
       explored.push_back(ex);
       ignored.push_back(k - ex);
     }
+    if (explored.empty()) break;  // no trial got this far: no row (not a row of zeros)
     const auto a = mean_sd(explored), b = mean_sd(ignored);
     out += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.6g}\n", k, a.mean, a.sd, b.mean, b.sd);
   }
@@ -81,6 +82,7 @@ std::string table1_csv(const Experiment& e, const std::vector<TrialResult>& tria
           const auto m = phase_measure(e, t, peg, phase);
           v.push_back(std::string(measure) == "grasped" ? m.second : m.first);
         }
+        if (v.empty()) continue;  // no trial finished its protocol: no row
         const auto s = mean_sd(v);
         out += fmt::format("{},{},{},{:.6g},{:.6g}\n", measure, peg, phase, s.mean, s.sd);
       }
@@ -142,6 +144,7 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
                                 trials.size(), failed, s.mean, s.mean * e.world.control_dt);
   if (e.run.model != "reentrant") {
     // [S] Table 1 headline
+    if (failed == static_cast<int>(trials.size())) return out + "  no trial finished its protocol: no Table 1\n";
     for (const char* peg : {"large", "small"}) {
       std::vector<double> sb, sa, gb, ga;
       for (const auto& t : trials) {
@@ -175,8 +178,12 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
     if (cn) collected.push_back(100.0 * c / cn);
   }
   out += fmt::format("  {} encounters 1-5 explored: {:.0f} % (paper: all)\n", e.run.stop_kind, mean_sd(first5).mean);
-  out += fmt::format("  first {} encounter ignored: #{:.1f} on average, {} of {} trials (paper: about #6)\n",
-                     e.run.stop_kind, mean_sd(first_ignore).mean, first_ignore.size(), trials.size());
+  if (first_ignore.empty())
+    out += fmt::format("  first {} encounter ignored: none in {} trials (paper: about #6)\n", e.run.stop_kind,
+                       trials.size());
+  else
+    out += fmt::format("  first {} encounter ignored: #{:.1f} on average, {} of {} trials (paper: about #6)\n",
+                       e.run.stop_kind, mean_sd(first_ignore).mean, first_ignore.size(), trials.size());
   out += fmt::format("  {} encounters 13+ explored: {:.0f} % (paper: only from sensor errors)\n", e.run.stop_kind,
                      mean_sd(late).mean);
   out += fmt::format("  {} encounters 11+ collected: {:.0f} % (paper: grasped without exploring)\n", other_kind(e),

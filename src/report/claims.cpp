@@ -16,6 +16,7 @@ namespace {
 // mean (sd), n with the given digits
 struct Stat : MeanSd {
   std::string text(int digits = 2) const {
+    if (n == 0) return "no data (n=0)";
     return fmt::format("{:.{}f} ({:.{}f}), n={}", mean, digits, sd, digits, n);
   }
 };

@@ -44,6 +44,23 @@ TEST(Summary, CumulativeMeansAndSampleSd) {
             "3,1.5,0.707107,1.5,0.707107\n");
 }
 
+TEST(Summary, RowsNoTrialReachedAreLeftOut) {
+  auto e = small_experiment();
+  e.run.stop_encounters = 5;
+  // trial 1 stopped (step cap) after one plain encounter, trial 0 after three: rows 1-3 only,
+  // each over the trials that reached it
+  const std::vector<TrialResult> trials = {trial(0, {"explored", "collected", "ignored"}), trial(1, {"ignored"})};
+  EXPECT_EQ(cumulative_csv(e, trials),
+            "plain_encounter,explored_mean,explored_sd,ignored_mean,ignored_sd\n"
+            "1,0.5,0.707107,0.5,0.707107\n"
+            "2,2,0,0,0\n"
+            "3,2,0,1,0\n");
+  Experiment s = load_experiment(std::nullopt, {"experiment.model=smm"});
+  auto failed = trial(0, {"grasped"});
+  failed.status = "failed";
+  EXPECT_EQ(table1_csv(s, {failed}), "measure,peg,phase,mean,sd\n");
+}
+
 TEST(Summary, TrialsTableCountsEachKindAndOutcome) {
   const auto e = small_experiment();
   auto t = trial(0, {"explored", "ignored", "ignored"});

@@ -85,6 +85,10 @@ std::vector<Param> parse_params(const Experiment& e, const std::vector<std::stri
     if (eq == std::string::npos) throw bad_input(where, "expected NAME=LOW:HIGH[:START], e.g. model.beta=0.2:0.9");
     Param p;
     p.key = s.substr(0, eq);
+    if (p.key == "experiment.trials" || p.key == "experiment.seed")
+      throw bad_input(where, fmt::format("{} is set by tune itself (--trials, --seed), not searched", p.key));
+    if (std::any_of(params.begin(), params.end(), [&](const Param& q) { return q.key == p.key; }))
+      throw bad_input(where, fmt::format("{} is given twice", p.key));
     const auto* spec = experiment::find_param(e, p.key);
     if (!spec) {
       throw bad_input(where, fmt::format("{} is not a key of this experiment (see categorize validate)", p.key));
@@ -265,7 +269,8 @@ int tune(Experiment e, const TuneOptions& o) {
   auto record = [&](int eval, const std::vector<double>& x, double v) {
     const auto now = std::chrono::steady_clock::now();
     csv += fmt::format("{}", eval);
-    for (double xi : x) csv += fmt::format(",{:.17g}", xi);
+    for (std::size_t i = 0; i < x.size(); ++i)  // the value run: integer keys rounded
+      csv += fmt::format(",{:.17g}", params[i].integer ? std::round(x[i]) : x[i]);
     csv += fmt::format(",{:.17g},{:.3f}\n", v, std::chrono::duration<double>(now - last).count());
     last = now;
     output::write_atomic(out / "tune.csv", csv);
@@ -279,7 +284,7 @@ int tune(Experiment e, const TuneOptions& o) {
     if (!batch::interrupted()) record(0, start, start_value);
     r = search(
         params, o.algorithm, o.max_evals, splitmix64(static_cast<std::uint64_t>(e.run.seed)),
-        [&](const std::vector<double>& x) { return score(with(x), 0); }, record,
+        [&](const std::vector<double>& x) { return x == start ? start_value : score(with(x), 0); }, record,
         [] { return batch::interrupted(); });
   }
   batch::restore_interrupt_handlers();
@@ -292,7 +297,9 @@ int tune(Experiment e, const TuneOptions& o) {
   best.source = fmt::format("categorize tune ({} on {}, best of {} evaluations)", objective, e.source, r.evals);
   output::write_atomic(out / "best.toml", experiment::resolved_toml(best));
   if (r.interrupted) {
-    std::fprintf(stderr, "interrupted after %d evaluations: %s/tune.csv kept, %s/best.toml holds the best so far\n",
+    std::fprintf(stderr,
+                 "interrupted after the start point and %d search evaluations: %s/tune.csv kept, %s/best.toml holds "
+                 "the best so far\n",
                  r.evals, out.c_str(), out.c_str());
     return 130;
   }

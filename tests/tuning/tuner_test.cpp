@@ -82,6 +82,9 @@ TEST(Tuner, BadParamSpecs) {
   EXPECT_EQ(problem({"model.beta=0.2:0.9:0.95"}), "--param model.beta=0.2:0.9:0.95: START 0.95 is outside [0.2, 0.9]");
   EXPECT_EQ(problem({"model.reentry=0:1"}),
             "--param model.reentry=0:1: model.reentry is not numeric (allowed: true or false)");
+  EXPECT_EQ(problem({"model.beta=0.2:0.9", "model.beta=0.3:0.8"}), "--param model.beta=0.3:0.8: model.beta is given twice");
+  EXPECT_EQ(problem({"experiment.trials=1:5"}),
+            "--param experiment.trials=1:5: experiment.trials is set by tune itself (--trials, --seed), not searched");
   EXPECT_EQ(problem({"model.beta=0.2:0.9"}), "");
 }
 

@@ -217,7 +217,9 @@ TEST(RestingArm, ChangesTheRobotsPathByLessThanFiftyMicronsPerMetre) {
       travelled += std::hypot(now.x - last.x, now.y - last.y);
       last = now;
     }
-    if (rest) EXPECT_GT(resting, 290);
+    if (rest) {
+      EXPECT_GT(resting, 290);
+    }
     return std::array<double, 4>{last.x, last.y, last.heading, travelled};
   };
   const auto on = final_pose(true), off = final_pose(false);
@@ -240,7 +242,9 @@ TEST(RestingArm, FingersRestOnAMovingArmWhichMovesAsWithoutResting) {
         fingers_resting += w.fingers_resting() && !w.arm_resting();
       }
     }
-    if (rest) EXPECT_GT(fingers_resting, 30);  // the arm moves with the fingers resting on it
+    if (rest) {
+      EXPECT_GT(fingers_resting, 30);  // the arm moves with the fingers resting on it
+    }
     return arm;
   };
   const auto on = arm_readings(true), off = arm_readings(false);

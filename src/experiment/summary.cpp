@@ -160,7 +160,7 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
     return out;
   }
   // [H] Fig 7 and Fig 6 headline figures
-  std::vector<double> first5, first_ignore, late, collected;
+  std::vector<double> first5, first_ignore, late, collected, plain_collected;
   for (const auto& t : trials) {
     const auto plain = of_kind(t, e.run.stop_kind);
     int ex5 = 0, n5 = 0, late_ex = 0, late_n = 0, first = 0;
@@ -172,6 +172,9 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
     if (n5) first5.push_back(100.0 * ex5 / n5);
     if (first) first_ignore.push_back(first);
     if (late_n) late.push_back(100.0 * late_ex / late_n);
+    int pc = 0, pn = 0;
+    for (std::size_t i = 10; i < plain.size(); ++i) pc += plain[i]->outcome == "collected", ++pn;
+    if (pn) plain_collected.push_back(100.0 * pc / pn);
     const auto cond = of_kind(t, other_kind(e));
     int c = 0, cn = 0;
     for (std::size_t i = 10; i < cond.size(); ++i) c += cond[i]->outcome == "collected", ++cn;
@@ -188,6 +191,8 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
                      mean_sd(late).mean);
   out += fmt::format("  {} encounters 11+ collected: {:.0f} % (paper: grasped without exploring)\n", other_kind(e),
                      mean_sd(collected).mean);
+  out += fmt::format("  {} encounters 11+ collected: {:.0f} % (paper: none, they are explored and released)\n",
+                     e.run.stop_kind, mean_sd(plain_collected).mean);
   return out;
 }
 

@@ -35,14 +35,6 @@ find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# the git revision for --version
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CATEGORIZE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CATEGORIZE_GIT_REVISION)
-  set(CATEGORIZE_GIT_REVISION "unknown")
-endif()
-
 add_subdirectory(src)
 
 enable_testing()

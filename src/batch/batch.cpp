@@ -138,8 +138,8 @@ int report(const Experiment& e, const fs::path& out, const std::vector<TrialResu
   int n_failed = 0;
   for (const auto& r : finished_trials) n_failed += r.status != "ok";
   std::printf("run %s: outputs in %s/ (encounters.csv, trials.csv%s, manifest.json)\n", e.run.name.c_str(),
-              out.c_str(), e.run.model == "reentrant" ? ", cumulative.csv, sync.csv, weights.csv, trajectory.csv"
-                                          : ", table1.csv, smm.csv, trajectory.csv");
+              out.c_str(), e.run.model == "reentrant" ? ", cumulative.csv, sync.csv, weights.csv, trajectory.csv, objects.csv"
+                                          : ", table1.csv, phases.csv, smm.csv, trajectory.csv, objects.csv");
   std::fputs(experiment::headline(e, finished_trials).c_str(), stdout);
   std::printf("the paper's claims and figures: categorize report %s\n", out.c_str());
   if (n_failed)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -219,4 +220,24 @@ TEST_F(Cli, ReportOfAnIncompleteRunFolderNamesTheMissingFile) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "half/manifest.json: missing: half is not a finished run folder (run `categorize run` to "
                    "completion first)\n");
+}
+
+TEST_F(Cli, AllTrialsFailedGivesNoDataAndTheReportSaysSo) {
+  // 50 steps: every trial stops at the step cap before its protocol is done
+  const auto r = run("run --set experiment.model=smm --set experiment.max_steps=50 --trials 2 --jobs 1 -q --out s");
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("  no trial finished its protocol: no Table 1\n"), std::string::npos) << r.out;
+  std::ifstream table("s/table1.csv");
+  std::stringstream t;
+  t << table.rdbuf();
+  EXPECT_EQ(t.str(), "measure,peg,phase,mean,sd\n");
+  const auto rep = run("report s");
+  EXPECT_EQ(rep.code, 0) << rep.out;
+  EXPECT_NE(rep.out.find("  2 of 2 trials failed (trials.csv)\n"), std::string::npos) << rep.out;
+  EXPECT_NE(rep.out.find("no data (n=0)"), std::string::npos) << rep.out;
+  std::ifstream md("s/report/report.md");
+  std::stringstream m;
+  m << md.rdbuf();
+  EXPECT_NE(m.str().find("**2 of 2 trials failed**"), std::string::npos);
+  EXPECT_NE(m.str().find("| no data "), std::string::npos);
 }

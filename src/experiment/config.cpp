@@ -43,6 +43,11 @@ const ParamTable<RunParams>& run_param_table() {
         .real("encounter.leave_distance", &RunParams::leave_distance, 0.14, Bounds::above(0), "m",
               "the encounter ends when the object's centre is this far from the robot's centre "
               "(hysteresis above attend_distance, so jitter does not split an encounter)")
+        .boolean("encounter.drop_switched", &RunParams::drop_switched, true,
+                 "an open encounter of object A that ends because the gripper closes on another object B is dropped "
+                 "(no outcome): the robot was attending to B; A had mostly been swept through the window in a turn "
+                 "(14 Dec diagnosis: 125 of 133 such A behind or beside the robot at the grip). false = A is booked "
+                 "ignored / left. Measured, docs/MODEL.md")
         .boolean("experiment.same_layout", &RunParams::same_layout, false,
                  "every trial places objects, start pose and respawns from trial 0's seed (sensor noise and the "
                  "model still follow the trial's own seed). [S] ran its 50 trials in one identical layout")

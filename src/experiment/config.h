@@ -31,6 +31,7 @@ struct RunParams {
   double attend_distance = 0;  // m: an object this close in front of the robot starts an encounter
   double attend_angle = 0;     // rad: ... within this angle of the heading
   double leave_distance = 0;   // m: the encounter ends when the object is this far away
+  bool drop_switched = false;  // an encounter ended by a grip on another object has no outcome
   // [S] protocol
   bool same_layout = false;            // every trial in the layout (and world noise) of trial 0
   std::int64_t measure_encounters = 0;   // per kind, in each of the before / after phases

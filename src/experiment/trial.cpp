@@ -101,11 +101,13 @@ class EncounterBook {
     }
     // the object the gripper closed on is the one attended to: if it is another than the open
     // encounter's (the robot left A, still within leave_distance, and grasped B), A ends here
-    // and B's encounter starts, so the grip is credited to the object actually gripped
+    // and B's encounter starts, so the grip is credited to the object actually gripped; A itself
+    // was not attended (mostly swept through the window in a turn) and is dropped unless
+    // encounter.drop_switched is false (then it is booked as left without a grip)
     int gripping = w_.held_object();
     if (gripping < 0 && w_.observation().gripper > 200) gripping = w_.object_between_fingers();
     if (gripping >= 0 && gripping != current_) {
-      if (current_ >= 0) close();
+      if (current_ >= 0 && (gripped_ || !p_.drop_switched)) close();
       current_ = gripping, circling_ = 0, gripped_ = collected_ = false;
     }
     if (current_ >= 0 && gripping == current_) gripped_ = true;

@@ -10,3 +10,8 @@ target_compile_definitions(test_cli PRIVATE CATEGORIZE_BIN="$<TARGET_FILE:catego
                                             SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli categorize)
 gtest_discover_tests(test_cli)
+
+# the encounter definition's drop of switched encounters, through the real binary
+add_test(NAME experiment.drop_switched COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/encounters.sh $<TARGET_FILE:categorize>
+                                               ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiment.drop_switched PROPERTIES LABELS "slow" TIMEOUT 600)

@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     int gripping = w.held_object();
     if (gripping < 0 && w.observation().gripper > 200) gripping = w.object_between_fingers();
     if (gripping >= 0 && gripping != current) {
-      if (current >= 0) close("other", false);
+      if (current >= 0 && (gripped || !e.run.drop_switched)) close("other", false);  // else dropped, as the harness
       open(gripping);
     }
     if (current >= 0) {

@@ -3,7 +3,7 @@
 // grip credited to the gripped object, as EncounterBook in src/experiment/trial.cpp) and prints
 // one line per encounter with what the robot's sensors and maps did during it. Ground truth is
 // used for the log only.
-//   reentrant_diag SEED STEPS [model.key=value ...] [attend=0.09] [angle=0.6] [leave=0.14] [every=N]
+//   reentrant_diag SEED STEPS [model.key=value ...] [attend=0.09] [angle=0.6] [leave=0.14] [drop_switched=1] [every=N]
 //                  [pgm=T0,T1]  (camera images of steps T0..T1 to /tmp/cam_T.pgm)
 #include <cmath>
 #include <cstdio>
@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   const std::uint64_t seed = std::strtoull(argv[1], nullptr, 10);
   const long steps = std::atol(argv[2]);
   double attend = 0.09, angle = 0.6, leave = 0.14;
+  bool drop_switched = true;  // encounter.drop_switched
   long every = 0, pgm0 = -1, pgm1 = -1;
   reentrant::ReentrantParams p = reentrant::default_reentrant_params();
   for (int i = 3; i < argc; ++i) {
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
     if (k == "attend") { attend = std::atof(v.c_str()); continue; }
     if (k == "angle") { angle = std::atof(v.c_str()); continue; }
     if (k == "leave") { leave = std::atof(v.c_str()); continue; }
+    if (k == "drop_switched") { drop_switched = v != "0"; continue; }
     if (k == "every") { every = std::atol(v.c_str()); continue; }
     if (k == "pgm") { std::sscanf(v.c_str(), "%ld,%ld", &pgm0, &pgm1); continue; }
     const auto* spec = reentrant::reentrant_param_table().find(k);
@@ -119,7 +121,7 @@ int main(int argc, char** argv) {
       int gripping = w.held_object();
       if (gripping < 0 && o.gripper > 200) gripping = w.object_between_fingers();
       if (gripping >= 0 && gripping != cur) {
-        if (cur >= 0) close(t);
+        if (cur >= 0 && (s.gripped || !drop_switched)) close(t);  // else dropped (encounter.drop_switched)
         cur = gripping, s = Stats{}, s.object = cur, s.kind = w.objects()[cur].kind, s.start = t;
       }
     }

@@ -3,12 +3,8 @@
 # else changes. Two [H] runs of 2 x 2500 steps (step cap, so both run the same steps), with the
 # rule on and off: the rows of the run with it on are the other run's rows minus some, and
 # every row it drops was booked `ignored` there.
-set -euo pipefail
-bin=$1
-repo=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/../support/script.sh"
+repo=$arg2
 args=(run "$repo/experiments/default.toml" --trials 2 --jobs 2 --quiet --set experiment.max_steps=2500
       --set experiment.stop_encounters=1000)
 "$bin" "${args[@]}" --out "$tmp/on" > /dev/null || true

@@ -4,12 +4,8 @@
 #  - without learning (model.eta = 0) plain objects keep being explored: the fraction explored
 #    among plain encounters 11-25 is at least 80 % of the fraction among encounters 1-10;
 #  - with learning that late fraction is at least 0.15 below the one without learning.
-set -euo pipefail
-bin=$1
-repo=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/../support/script.sh"
+repo=$arg2
 args=(run "$repo/experiments/default.toml" --trials 4 --jobs 2 --quiet --set experiment.stop_encounters=25)
 "$bin" "${args[@]}" --out "$tmp/learn" > /dev/null || true
 "$bin" "${args[@]}" --set model.eta=0 --out "$tmp/none" > /dev/null || true

@@ -1,12 +1,8 @@
 #!/usr/bin/env bash
 # A short real tuning run (3 evaluations of 2 trials): its best is no worse than its start,
 # best.toml is a runnable experiment, and the same command gives the same tune.csv.
-set -euo pipefail
-bin=$1
-exp=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/../support/script.sh"
+exp=$arg2
 args=(tune "$exp" --param model.beta=0.6:0.95 --param model.eta=0.005:0.1 --max-evals 3 --trials 2 --quiet
       --set experiment.stop_encounters=14 --set experiment.max_steps=8000)
 "$bin" "${args[@]}" --out "$tmp/a" > "$tmp/a.out"

@@ -107,6 +107,12 @@ std::string type_problem(const Setting& s, const ParamSpec& spec) {
                      s.toml_type == "array" ? "an array" : "a date", spec.allowed());
 }
 
+// "plain" for "objects.plain.count"; "" if the key is not an object kind's
+std::string kind_of(const std::string& key) {
+  const auto dot = key.find('.', 8);
+  return key.rfind("objects.", 0) == 0 && dot != std::string::npos ? key.substr(8, dot - 8) : "";
+}
+
 }  // namespace
 
 Experiment load_experiment(const std::optional<fs::path>& file, const std::vector<std::string>& overrides) {
@@ -115,8 +121,7 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
   if (file) settings = read_settings(*file, problems);
   std::set<std::string> file_names;  // the object kinds the file names, before --set may replace their entries
   for (const auto& [key, s] : settings)
-    if (const auto dot = key.find('.', 8); key.rfind("objects.", 0) == 0 && dot != std::string::npos)
-      file_names.insert(key.substr(8, dot - 8));
+    if (const auto kind = kind_of(key); !kind.empty()) file_names.insert(kind);
   for (std::size_t i = 0; i < overrides.size(); ++i)
     apply_override(settings, overrides[i], static_cast<int>(i + 1), problems);
   if (!problems.empty()) throw BadInput(problems);
@@ -141,12 +146,11 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
   std::set<std::string> set_names;
   for (const auto& [key, s] : settings) {
     if (key.rfind("objects.", 0) != 0) continue;
-    const auto dot = key.find('.', 8);
-    if (dot == std::string::npos) {
+    const auto kind = kind_of(key);
+    if (kind.empty())
       problems.push_back({s.where, key, "objects are tables: [objects.NAME] with count, diameter, ..."});
-      continue;
-    }
-    if (!file_names.count(key.substr(8, dot - 8))) set_names.insert(key.substr(8, dot - 8));
+    else if (!file_names.count(kind))
+      set_names.insert(kind);
   }
   const auto defaults = model_default_objects(e.run.model);
   auto default_kind = [&](const std::string& name) {

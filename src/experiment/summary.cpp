@@ -180,19 +180,22 @@ std::string headline(const Experiment& e, const std::vector<TrialResult>& trials
     for (std::size_t i = 10; i < cond.size(); ++i) c += cond[i]->outcome == "collected", ++cn;
     if (cn) collected.push_back(100.0 * c / cn);
   }
-  out += fmt::format("  {} encounters 1-5 explored: {:.0f} % (paper: all)\n", e.run.stop_kind, mean_sd(first5).mean);
+  // a share no trial had encounters for is "no data", not 0 %
+  auto pct = [](const std::vector<double>& v) {
+    return v.empty() ? std::string("no data") : fmt::format("{:.0f} %", mean_sd(v).mean);
+  };
+  out += fmt::format("  {} encounters 1-5 explored: {} (paper: all)\n", e.run.stop_kind, pct(first5));
   if (first_ignore.empty())
     out += fmt::format("  first {} encounter ignored: none in {} trials (paper: about #6)\n", e.run.stop_kind,
                        trials.size());
   else
     out += fmt::format("  first {} encounter ignored: #{:.1f} on average, {} of {} trials (paper: about #6)\n",
                        e.run.stop_kind, mean_sd(first_ignore).mean, first_ignore.size(), trials.size());
-  out += fmt::format("  {} encounters 13+ explored: {:.0f} % (paper: only from sensor errors)\n", e.run.stop_kind,
-                     mean_sd(late).mean);
-  out += fmt::format("  {} encounters 11+ collected: {:.0f} % (paper: grasped without exploring)\n", other_kind(e),
-                     mean_sd(collected).mean);
-  out += fmt::format("  {} encounters 11+ collected: {:.0f} % (paper: none, they are explored and released)\n",
-                     e.run.stop_kind, mean_sd(plain_collected).mean);
+  out += fmt::format("  {} encounters 13+ explored: {} (paper: only from sensor errors)\n", e.run.stop_kind, pct(late));
+  out += fmt::format("  {} encounters 11+ collected: {} (paper: grasped without exploring)\n", other_kind(e),
+                     pct(collected));
+  out += fmt::format("  {} encounters 11+ collected: {} (paper: none, they are explored and released)\n",
+                     e.run.stop_kind, pct(plain_collected));
   return out;
 }
 

@@ -61,6 +61,15 @@ TEST(Summary, RowsNoTrialReachedAreLeftOut) {
   EXPECT_EQ(table1_csv(s, {failed}), "measure,peg,phase,mean,sd\n");
 }
 
+TEST(Summary, HeadlineSaysNoDataForEncountersNoTrialReached) {
+  const auto e = small_experiment();
+  const auto h = headline(e, {trial(0, {"explored", "ignored"})});
+  EXPECT_NE(h.find("  plain encounters 1-5 explored: 50 % (paper: all)\n"), std::string::npos) << h;
+  EXPECT_NE(h.find("  first plain encounter ignored: #2.0 on average, 1 of 1 trials"), std::string::npos) << h;
+  EXPECT_NE(h.find("  plain encounters 13+ explored: no data ("), std::string::npos) << h;
+  EXPECT_NE(h.find("  conductive encounters 11+ collected: no data ("), std::string::npos) << h;
+}
+
 TEST(Summary, TrialsTableCountsEachKindAndOutcome) {
   const auto e = small_experiment();
   auto t = trial(0, {"explored", "ignored", "ignored"});

@@ -57,7 +57,7 @@ for i in $(seq 60); do
   sinfo -h -o %T 2>/dev/null | grep -q idle && break
   sleep 1
 done
-sinfo -h -o %T | grep -q idle || fail "the Slurm node did not come up: $(tail -5 "$s"/log/*.log)"
+sinfo -h -o %T | grep -q idle || fail "the Slurm node did not come up: $(tail -n 5 "$s"/log/*.log)"
 
 "$bin" run "$here/short.toml" --jobs 2 --out "$tmp/single" --quiet >/dev/null
 merge_job=$(CATEGORIZE=$bin bash "$repo/scripts/slurm/run-array.sbatch" "$here/short.toml" "$tmp/array" 3 | tail -1)

@@ -149,14 +149,32 @@ class EncounterBook {
   bool gripped_ = false, collected_ = false;
 };
 
-// objects.csv: where each object stood at the start (for the Fig 6 drawing)
-void write_layout(const world::World& w, TrialResult& r) {
-  std::string& rows = r.tables["objects.csv"];
-  const auto& objects = w.objects();
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    rows += fmt::format("{},{},{},{:.4f},{:.4f}\n", r.index, i, w.kinds()[objects[i].kind].name, objects[i].x,
-                        objects[i].y);
-}
+// objects.csv: where each object stands, at the start and again once the robot has met 10
+// objects of each kind (the start of Fig 6's "after" window: collected objects have been put
+// back elsewhere and others pushed, so the drawing shows what the robot then met)
+class Layout {
+ public:
+  Layout(const world::World& w, TrialResult& r) : w_(w), r_(r) { write(); }
+  void after_encounter(const EncounterBook& book) {
+    if (ten_each_) return;
+    bool all = true;
+    for (const auto& k : w_.kinds()) all = all && book.count_of(k.name) >= 10;
+    if (all) ten_each_ = true, write();
+  }
+
+ private:
+  void write() {
+    std::string& rows = r_.tables["objects.csv"];
+    const auto& objects = w_.objects();
+    for (std::size_t i = 0; i < objects.size(); ++i)
+      if (objects[i].present)
+        rows += fmt::format("{},{},{},{},{:.4f},{:.4f}\n", r_.index, w_.steps(), i, w_.kinds()[objects[i].kind].name,
+                            objects[i].x, objects[i].y);
+  }
+  const world::World& w_;
+  TrialResult& r_;
+  bool ten_each_ = false;
+};
 
 void trajectory_row(const world::World& w, std::int64_t trial, long step, std::string& rows) {
   const auto pose = w.robot_pose();
@@ -184,7 +202,7 @@ std::uint64_t layout_seed(const Experiment& e, const TrialResult& r) {
 
 void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
   world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
-  write_layout(w, r);
+  Layout layout(w, r);
   reentrant::ReentrantModel model(e.reentrant, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"collected", "explored", "ignored"});
   std::string& trajectory = r.tables["trajectory.csv"];
@@ -216,6 +234,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
       book.collected();
     }
     if (book.encounters().size() > before) {
+      layout.after_encounter(book);
       const auto& last = book.encounters().back();
       if (last.outcome != "ignored") {
         weights += weight_row(r.index, step + 1, ++explored, p);
@@ -248,7 +267,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
 void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
   world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
   w.set_camera(false);  // the IR-only [S] robot never reads the image (the camera was 1/8 of a step)
-  write_layout(w, r);
+  Layout layout(w, r);
   smm::SmmModel model(e.smm, stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"grasped", "grasped", "left"});
   Collector collector;
@@ -283,6 +302,7 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
     if (collector.take(w)) book.collected();  // [S] Fig 4: pegs removed from the gripper once grasped
     if ((step + 1) % e.run.trajectory_every == 0) trajectory_row(w, r.index, step + 1, trajectory);
     if (book.encounters().size() == before) continue;
+    layout.after_encounter(book);
     // an encounter ended: label it with the phase and move through the protocol
     const auto& x = book.encounters().back();
     const std::size_t kind = static_cast<std::size_t>(w.objects()[x.object].kind);
@@ -330,7 +350,7 @@ void label_phases(TrialResult& r) {
 
 std::vector<TableSpec> trial_tables(const Experiment& e) {
   std::vector<TableSpec> t = {{"encounters.csv", "trial,seed,encounter,kind_index,step,object,kind,outcome"},
-                              {"objects.csv", "trial,object,kind,x,y"},
+                              {"objects.csv", "trial,step,object,kind,x,y"},
                               {"trajectory.csv", "trial,step,x,y,heading,arm,gripper"}};
   if (e.run.model == "reentrant") {
     t.push_back({"sync.csv", "trial,step,v1h1,v9h9,corr_v1h1_v9h9,ha2va2_inh,corr_ha2va2_inh"});

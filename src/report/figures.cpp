@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
@@ -138,8 +139,14 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
   for (int panel = 0; panel < 2; ++panel) {
     cv::Mat p = canvas(cv::Rect(panel * side, 30, side, side));
     cv::rectangle(p, px(0, e.world.arena_size), px(e.world.arena_size, 0), cv::Scalar(60, 60, 60), 3);
+    const long from = panel == 0 ? 0 : after_start, to = panel == 0 ? before_end : after_end;
+    // the layout written last at or before the window's start (folders before 15 Dec: the start only)
+    const bool stepped = std::find(objs.header.begin(), objs.header.end(), "step") != objs.header.end();
+    double at = 0;
+    for (std::size_t i = 0; stepped && i < objs.rows.size(); ++i)
+      if (objs.number(i, "trial") == trial && objs.number(i, "step") <= from) at = std::max(at, objs.number(i, "step"));
     for (std::size_t i = 0; i < objs.rows.size(); ++i) {
-      if (objs.number(i, "trial") != trial) continue;
+      if (objs.number(i, "trial") != trial || (stepped && objs.number(i, "step") != at)) continue;
       const std::string kind = objs.rows[i][objs.column("kind")];
       double d = 0.015;
       bool striped = false;
@@ -150,7 +157,6 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
       cv::circle(p, c, r, striped ? cv::Scalar(120, 120, 120) : cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
       cv::circle(p, c, r, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     }
-    const long from = panel == 0 ? 0 : after_start, to = panel == 0 ? before_end : after_end;
     std::vector<cv::Point> path;
     for (std::size_t i = 0; i < traj.rows.size(); ++i) {
       if (traj.number(i, "trial") != trial) continue;

@@ -15,3 +15,8 @@ gtest_discover_tests(test_cli)
 add_test(NAME experiment.drop_switched COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/encounters.sh $<TARGET_FILE:categorize>
                                                ${PROJECT_SOURCE_DIR})
 set_tests_properties(experiment.drop_switched PROPERTIES LABELS "slow" TIMEOUT 600)
+
+# objects.csv: the layout at the start and when 10 objects of each kind have been met (Fig 6)
+add_test(NAME experiment.layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout.sh $<TARGET_FILE:categorize>
+                                        ${PROJECT_SOURCE_DIR})
+set_tests_properties(experiment.layout PROPERTIES LABELS "slow" TIMEOUT 600)

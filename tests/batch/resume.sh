@@ -14,7 +14,14 @@ for attempt in 1 2 3 4 5; do
   "$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/killed" --quiet >/dev/null 2>&1 &
   pid=$!
   sleep "$(awk -v ms=$whole_ms -v r=$RANDOM 'BEGIN { printf "%.3f", ms * (0.1 + 0.8 * r / 32768) / 1000 }')"
-  kill -9 $pid 2>/dev/null && kills=$((kills + 1)) || true
+  if kill -9 $pid 2>/dev/null; then
+    kills=$((kills + 1))
+  elif [ $kills -eq 0 ]; then
+    # finished before the kill (this run was faster than the timed one, e.g. less load):
+    # start over with earlier kill moments
+    rm -rf "$tmp/killed"
+    whole_ms=$((whole_ms / 2))
+  fi
   wait $pid 2>/dev/null || true
 done
 [ $kills -gt 0 ] || fail "no run was killed while running (whole run: ${whole_ms} ms)"

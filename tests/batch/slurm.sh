@@ -7,6 +7,7 @@ repo=$(cd "$here/../.." && pwd)
 command -v slurmctld >/dev/null || fail "slurm-wlm is not installed (scripts/install-deps.sh installs it)"
 [ "$(id -u)" -eq 0 ] || { echo "slurm: needs root to start munged/slurmd; skipped"; exit 77; }
 node=$(hostname -s)
+port=$((20000 + ($$ % 20000) * 2))  # this run's own ports: a daemon left by a killed run holds others
 s=$tmp/slurm
 mkdir -p "$s"/{state,spool,log,munge}
 chmod 700 "$s/munge"
@@ -28,8 +29,8 @@ SlurmctldPidFile=$s/slurmctld.pid
 SlurmdPidFile=$s/slurmd.pid
 SlurmctldLogFile=$s/log/slurmctld.log
 SlurmdLogFile=$s/log/slurmd.log
-SlurmctldPort=16817
-SlurmdPort=16818
+SlurmctldPort=$port
+SlurmdPort=$((port + 1))
 ReturnToService=2
 MpiDefault=none
 JobAcctGatherType=jobacct_gather/none
@@ -39,10 +40,26 @@ PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$s/slurm.conf
 stop_daemons() {
+  # SIGTERM, then SIGKILL for a daemon still there after 5 s (a slurmd once survived SIGTERM and
+  # kept the next run's node from coming up)
+  local pids=() p
+  # jobs first: a slurmstepd outlives its slurmd
+  if [ -f "$s/slurmctld.pid" ]; then
+    scancel --full "--user=$(id -un)" 2>/dev/null || true
+    for _ in $(seq 30); do
+      pgrep -f "slurmstepd" >/dev/null || break
+      sleep 0.1
+    done
+  fi
   for p in "$s/slurmd.pid" "$s/slurmctld.pid" "$s/munged.pid"; do
-    [ -f "$p" ] && kill "$(cat "$p")" 2>/dev/null || true
+    [ -f "$p" ] && pids+=("$(cat "$p")")
   done
-  sleep 1
+  [ ${#pids[@]} -gt 0 ] && kill "${pids[@]}" 2>/dev/null || true
+  for _ in $(seq 50); do
+    kill -0 "${pids[@]}" 2>/dev/null || break
+    sleep 0.1
+  done
+  [ ${#pids[@]} -gt 0 ] && kill -9 "${pids[@]}" 2>/dev/null || true
   rm -rf "$tmp"
 }
 trap stop_daemons EXIT

@@ -158,7 +158,7 @@ class Layout {
   void after_encounter(const EncounterBook& book) {
     if (ten_each_) return;
     bool all = true;
-    for (const auto& k : w_.kinds()) all = all && book.count_of(k.name) >= 10;
+    for (const auto& k : w_.kinds()) all = all && book.count_of(k.name) >= kFig6EachKind;
     if (all) ten_each_ = true, write();
   }
 

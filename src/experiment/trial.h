@@ -12,6 +12,10 @@
 
 namespace categorize::experiment {
 
+// [H] Fig 6: the "after" trajectory begins once the robot has encountered this many objects of
+// each kind (the Fig 6 claim, its drawing, and the second layout in objects.csv)
+constexpr int kFig6EachKind = 10;
+
 struct Encounter {
   int index = 0;       // 1-based, over all kinds
   int kind_index = 0;  // 1-based ordinal among this kind's encounters

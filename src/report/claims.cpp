@@ -2,6 +2,7 @@
 #include "report/claims.h"
 
 #include "core/stats.h"
+#include "experiment/trial.h"
 
 #include <fmt/format.h>
 
@@ -58,7 +59,7 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
     int ten_each_at = -1, seen_p = 0, seen_c = 0;
     for (std::size_t j = 0; j < rows.size(); ++j) {
       (enc.rows[rows[j]][kind] == plain ? seen_p : seen_c)++;
-      if (seen_p >= 10 && seen_c >= 10) {
+      if (seen_p >= experiment::kFig6EachKind && seen_c >= experiment::kFig6EachKind) {
         ten_each_at = static_cast<int>(j);
         break;
       }

@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "experiment/trial.h"
 #include "output/files.h"
 
 namespace categorize::report {
@@ -126,7 +127,7 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
     ends.push_back(static_cast<long>(enc.number(i, "step")));
     ++seen[enc.rows[i][enc.column("kind")]];
     bool all = seen.size() >= e.objects.size();
-    for (const auto& [k, n] : seen) all = all && n >= 10;
+    for (const auto& [k, n] : seen) all = all && n >= experiment::kFig6EachKind;
     if (all && ten_each < 0) ten_each = static_cast<long>(ends.size());
   }
   const long last_step = ends.empty() ? 0 : ends.back();
@@ -168,7 +169,7 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
     if (path.size() > 1) cv::polylines(p, path, false, cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
     if (!path.empty()) cv::circle(p, path.front(), 5, cv::Scalar(40, 160, 40), 2);
     const std::string title = panel == 0 ? fmt::format("before learning: steps 0-{}", to)
-                                         : fmt::format("after 10 of each kind: steps {}-{}", from, to);
+                                         : fmt::format("after {} of each kind: steps {}-{}", experiment::kFig6EachKind, from, to);
     cv::putText(canvas, title, cv::Point(panel * side + 12, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
                 cv::LINE_AA);
   }

@@ -40,26 +40,20 @@ PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$s/slurm.conf
 stop_daemons() {
-  # SIGTERM, then SIGKILL for a daemon still there after 5 s (a slurmd once survived SIGTERM and
-  # kept the next run's node from coming up)
-  local pids=() p
-  # jobs first: a slurmstepd outlives its slurmd
-  if [ -f "$s/slurmctld.pid" ]; then
-    scancel --full "--user=$(id -un)" 2>/dev/null || true
-    for _ in $(seq 30); do
-      pgrep -f "slurmstepd" >/dev/null || break
-      sleep 0.1
-    done
-  fi
+  # jobs first (a slurmstepd outlives its slurmd), then SIGTERM, and SIGKILL for a daemon still
+  # there after 5 s (a slurmd once survived SIGTERM and kept the next run's node from coming up)
+  [ -f "$s/slurmctld.pid" ] && scancel --full "--user=$(id -un)" 2>/dev/null || true
+  local pids=() p alive
   for p in "$s/slurmd.pid" "$s/slurmctld.pid" "$s/munged.pid"; do
     [ -f "$p" ] && pids+=("$(cat "$p")")
   done
-  [ ${#pids[@]} -gt 0 ] && kill "${pids[@]}" 2>/dev/null || true
   for _ in $(seq 50); do
-    kill -0 "${pids[@]}" 2>/dev/null || break
+    alive=0
+    for p in "${pids[@]}"; do kill "$p" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
     sleep 0.1
   done
-  [ ${#pids[@]} -gt 0 ] && kill -9 "${pids[@]}" 2>/dev/null || true
+  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
   rm -rf "$tmp"
 }
 trap stop_daemons EXIT

@@ -128,6 +128,32 @@ TEST(Processes, DiagonalWeightHoldsTheLargerOfLateralAndDiagonal) {
   EXPECT_LT(with_diagonal.right - with_diagonal.left, 0);  // turns away: the held reading is 0.8
 }
 
+TEST(Processes, FrontSensorInhibitsTurningInNotTurningAway) {
+  SmmParams p = defaults();
+  ASSERT_GT(p.turn_in_front_inhibition, 0);
+  Proximity x{};
+  x[0] = 0.1;  // contact on the left, below the setpoint: turn in (left)
+  const double free_turn = turn_of(turn_towards_object(p, x, 1.0, 0.0));
+  EXPECT_GT(free_turn, 0.0);
+  x[2] = 0.5 / p.turn_in_front_inhibition;  // the peg half-way onto that side's front sensor
+  EXPECT_NEAR(turn_of(turn_towards_object(p, x, 1.0, 0.0)), 0.5 * free_turn, 1e-12);
+  x[2] = 1.0 / p.turn_in_front_inhibition;  // fully ahead: no turning in (the parked balance)
+  EXPECT_EQ(turn_of(turn_towards_object(p, x, 1.0, 0.0)), 0.0);
+  x[3] = 0.9;  // the other side's front sensor does not inhibit the left side's turn
+  x[2] = 0;
+  EXPECT_DOUBLE_EQ(turn_of(turn_towards_object(p, x, 1.0, 0.0)), free_turn);
+  Proximity close{};
+  close[0] = 0.6;  // too close: turning away is not inhibited by the front sensor
+  const double away = turn_of(turn_towards_object(p, close, 1.0, 0.0));
+  close[2] = 0.9;
+  EXPECT_LT(away, 0.0);
+  EXPECT_DOUBLE_EQ(turn_of(turn_towards_object(p, close, 1.0, 0.0)), away);
+  p.turn_in_front_inhibition = 0;  // off: the front sensor plays no part
+  x[2] = 1.0;
+  x[3] = 0;
+  EXPECT_DOUBLE_EQ(turn_of(turn_towards_object(p, x, 1.0, 0.0)), free_turn);
+}
+
 TEST(Processes, LeaveTurnsAwayFromTheContact) {
   const SmmParams p = defaults();
   EXPECT_LT(turn_of(leave_object(p, 1.0, 1.0, 0.0)), 0.0);  // contact left -> turn right
@@ -599,6 +625,7 @@ TEST(SmmModel, FrontalDeadlockBecomesAnEscapeTurn) {
   const robot::Observation b = obs_with_ir({0, 452, 119, 234, 165, 0});
   for (int stall : {0, 30}) {
     SmmParams p = defaults();
+    p.turn_in_front_inhibition = 0;  // the deadlock as it was met (turning in not yet inhibited)
     p.stall_steps = stall;
     SmmModel m(p, 1);
     double most_right = 0;
@@ -608,5 +635,68 @@ TEST(SmmModel, FrontalDeadlockBecomesAnEscapeTurn) {
     }
     if (stall == 0) EXPECT_LT(most_right, 0.04);
     else EXPECT_GT(most_right, 0.05);
+  }
+}
+
+// the same deadlock held for good (a corner): each escape that re-triggers soon after the last one
+// lasts stall_escape_growth times longer, up to 8 x stall_escape_steps
+TEST(SmmModel, RepeatedDeadlockGetsLongerEscapes) {
+  const robot::Observation a = obs_with_ir({0, 324, 144, 278, 147, 0});
+  const robot::Observation b = obs_with_ir({0, 452, 119, 234, 165, 0});
+  for (double growth : {1.0, 2.0}) {
+    SmmParams p = defaults();
+    p.turn_in_front_inhibition = 0;  // the deadlock of the test above
+    p.stall_escape_growth = growth;
+    SmmModel m(p, 1);
+    std::vector<int> escapes;  // lengths of the escape turns, in steps
+    int run = 0;
+    for (int k = 0; k < 900; ++k) {
+      const robot::Command c = m.step(k % 2 ? b : a);
+      if (c.wheel_speed[0] - c.wheel_speed[1] > 0.03) {  // escapes 0.04-0.08, else < 0.021
+        ++run;
+      } else if (run > 0) {
+        escapes.push_back(run);
+        run = 0;
+      }
+    }
+    ASSERT_GE(escapes.size(), 5u);
+    const int e = p.stall_escape_steps;
+    if (growth == 1.0) {
+      for (int len : escapes) EXPECT_EQ(len, e);
+    } else {
+      EXPECT_EQ(escapes[0], e);
+      EXPECT_EQ(escapes[1], 2 * e);
+      EXPECT_EQ(escapes[2], 4 * e);
+      EXPECT_EQ(escapes[3], 8 * e);
+      EXPECT_EQ(escapes[4], 8 * e);  // capped
+    }
+  }
+}
+
+// an arm that never reaches its target (held at the floor): the robot backs off for
+// arm_stuck_backoff_steps, then moves as usual for 10x as long, then backs off again
+TEST(SmmModel, ArmStuckBackOffIsCapped) {
+  for (int cap : {0, 30}) {
+    SmmParams p = defaults();
+    p.arm_stuck_backoff_steps = cap;
+    SmmModel m(p, 1);
+    robot::Observation o = obs_with_ir({});
+    o.arm = 255;  // the target is arm_up: the arm does not follow
+    int backing = 0, first_free = -1;
+    const int steps = 600;
+    for (int k = 0; k < steps; ++k) {
+      const robot::Command c = m.step(o);
+      const bool back = c.wheel_speed[0] < 0 && c.wheel_speed[1] < 0;
+      backing += back;
+      if (backing > 0 && !back && first_free < 0) first_free = k;
+    }
+    if (cap == 0) {
+      EXPECT_EQ(backing, steps - p.release_steps);
+      EXPECT_EQ(first_free, -1);
+    } else {
+      EXPECT_EQ(first_free, p.release_steps + cap + 1);
+      EXPECT_LT(backing, steps / 5);
+      EXPECT_GT(backing, cap);  // and it backs off again after the pause
+    }
   }
 }

@@ -47,8 +47,16 @@ Wheels turn_towards_object(const SmmParams& p, const Proximity& x, double contac
   // forward, between the two cones, must push the robot away, not further in)
   const double held_left = std::max(x[0], p.turn_diagonal_weight * x[1]);
   const double held_right = std::max(x[5], p.turn_diagonal_weight * x[4]);
-  const double towards_left = p.turn_gain * contact_left * (p.turn_setpoint - held_left);
-  const double towards_right = p.turn_gain * contact_right * (p.turn_setpoint - held_right);
+  double err_left = p.turn_setpoint - held_left;
+  double err_right = p.turn_setpoint - held_right;
+  // DEVIATION [S] 2.3 (model.turn_in_front_inhibition): turning IN towards a contact is the steering
+  // of moving along; it fades while that side's front sensor sees the object (it is already ahead and
+  // avoid obstacle turns away from it), else the two balance and the robot parks facing the peg.
+  // Turning away (too close) is untouched. Paper silent; docs/model-smm.md "Moving along"
+  if (err_left > 0) err_left *= std::max(0.0, 1.0 - p.turn_in_front_inhibition * x[2]);
+  if (err_right > 0) err_right *= std::max(0.0, 1.0 - p.turn_in_front_inhibition * x[3]);
+  const double towards_left = p.turn_gain * contact_left * err_left;
+  const double towards_right = p.turn_gain * contact_right * err_right;
   Wheels o = turn_left(towards_left - towards_right);
   // moving along something: slower, so the contact is kept through the turn
   const double slow = p.turn_slowdown * std::max(contact_left, contact_right);

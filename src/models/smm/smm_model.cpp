@@ -131,17 +131,25 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
     stall_front_ += k * (std::max(x[2], x[3]) - stall_front_);
     if (escape_left_ > 0) {
       --escape_left_;
+      since_escape_ = 0;
       outputs_.avoid += turn_left(escape_dir_ * p_.stall_turn);
     } else if (moving_freely && stall_front_ > p_.stall_front && std::fabs(stall_forward_) < p_.stall_speed &&
                std::fabs(stall_omega_) < p_.stall_speed) {
       if (++stall_count_ >= p_.stall_steps) {
         stall_count_ = 0;
-        escape_left_ = p_.stall_escape_steps;
+        // DEVIATION [S] 2.2 (model.stall_escape_growth): a deadlock that comes back right after an
+        // escape (a corner) gets a longer escape turn each time (capped at 8x)
+        const bool again = since_escape_ <= 2 * p_.stall_steps;
+        escape_length_ = again ? std::min(8 * p_.stall_escape_steps,
+                                          static_cast<int>(std::lround(p_.stall_escape_growth * escape_length_)))
+                               : p_.stall_escape_steps;
+        escape_left_ = escape_length_;
         escape_dir_ = stall_side_ >= 0 ? 1.0 : -1.0;  // more on the right -> turn left
       }
     } else {
       stall_count_ = 0;
     }
+    if (escape_left_ == 0 && since_escape_ < (1 << 20)) ++since_escape_;
   }
   outputs_.leave = leave_object(p_, avoid_drive_, contact_left_, contact_right_);
   outputs_.turn = turn_towards_object(p_, x, contact_left_, contact_right_);
@@ -250,6 +258,11 @@ void SmmModel::grasp_program(const robot::Observation& obs, const Proximity& x, 
         if (arm_stuck_steps_ > p_.release_steps) {
           inhibit = 1;
           own = {-p_.creep_speed, -p_.creep_speed};
+          // DEVIATION (model.arm_stuck_backoff_steps): back off at most this long, then move as usual
+          // for 10x as long before backing off again (an arm held at the floor for good otherwise
+          // backs the robot into a corner until the step cap)
+          if (p_.arm_stuck_backoff_steps > 0 && arm_stuck_steps_ > p_.release_steps + p_.arm_stuck_backoff_steps)
+            arm_stuck_steps_ = -10 * p_.arm_stuck_backoff_steps;
         }
       } else {
         arm_stuck_steps_ = 0;

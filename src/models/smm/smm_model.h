@@ -110,6 +110,8 @@ class SmmModel {
   double stall_side_ = 0;        // low-passed (right - left) proximity, picks the escape direction
   int stall_count_ = 0;          // steps stalled
   int escape_left_ = 0;          // steps of escape turn still to run
+  int since_escape_ = 1 << 20;   // steps since the last escape turn ended (stall_escape_growth)
+  int escape_length_ = 0;        // steps of the last escape turn
   double escape_dir_ = 0;        // +1 = turn left
   double fail_value_ = 0;        // F, value of a failed lift (event with memory)
   double value_ = 0;             // v, weight value system (with memory)

@@ -50,9 +50,10 @@ ParamTable<SmmParams> build() {
              "proximity. Removes the frontal deadlock of the 50-trial run (wall / peg+wall / two pegs seen by "
              "both diagonal sensors: forward_speed - turn_slowdown - avoid_brake x ~ 0 and the left/right turns "
              "cancel, noise flipping the head-on tie-break); 0 = off");
-  t.real("model.stall_speed", &P::stall_speed, 0.004, Bounds::above(0), "m/s",
+  t.real("model.stall_speed", &P::stall_speed, 0.006, Bounds::above(0), "m/s",
          "stall detector threshold on the size of the low-passed mean wheel command and of the low-passed "
-         "omega; circling a peg runs at ~0.01 m/s forward, a frontal deadlock below 0.002");
+         "omega; circling a peg runs at ~0.01 m/s forward, a frontal deadlock below 0.002 (0.004 missed a "
+         "corner where the command kept -0.005 m/s: step-cap trap with turn_in_front_inhibition)");
   t.real("model.stall_front", &P::stall_front, 0.1, Bounds::closed(0, 1), "fraction of 1023",
          "the stall counts only with something ahead (stall_tau low-passed max of the front sensors 2, 3 above this; "
          "0.15-0.3 in the deadlocks): a robot stopped beside a single peg (lateral contact only, "
@@ -61,6 +62,14 @@ ParamTable<SmmParams> build() {
              "duration of the escape turn: 8 x 0.1 s at stall_turn ~ 0.9 rad, enough to take the obstacle off "
              "the front sensors and keep a peg on the lateral one (30 steps, ~3.4 rad, made the robot leave a "
              "single peg it had stopped beside: SmmWorldCircling failed)");
+  t.real("model.stall_escape_growth", &P::stall_escape_growth, 2.0, Bounds::closed(1, 4), "1",
+         "DEVIATION [S] 2.2 (paper silent): an escape that re-triggers within 2 x stall_steps of the last "
+         "one's end lasts this times longer (capped at 8 x stall_escape_steps): in a corner 0.9 rad brings "
+         "the robot back into the same deadlock (step-cap traps with turn_in_front_inhibition); 1 = off");
+  t.integer("model.arm_stuck_backoff_steps", &P::arm_stuck_backoff_steps, 30, Bounds::at_least(0), "steps",
+             "DEVIATION (paper silent): the back-off when the arm does not follow its target lasts at most "
+             "this long (3 s), then the robot moves as usual for 10x as long before backing off again; 0 = "
+             "unlimited (an arm held at 255 for good backed the robot into a corner until the step cap)");
   t.real("model.stall_turn", &P::stall_turn, 0.03, Bounds::at_least(0), "m/s",
          "escape turn per wheel (= forward_speed): ~1.1 rad/s on the spot");
   t.real("model.stall_tau", &P::stall_tau, 1.0, Bounds::above(0), "s",
@@ -90,6 +99,15 @@ ParamTable<SmmParams> build() {
   t.real("model.turn_diagonal_weight", &P::turn_diagonal_weight, 0.0, Bounds::closed(0, 1), "1",
          "the reading held at the setpoint is max(x_lateral, this x_diagonal); 0 = the lateral sensor "
          "alone");
+  t.real("model.turn_in_front_inhibition", &P::turn_in_front_inhibition, 6.0, Bounds::closed(0, 20),
+         "1 per fraction of 1023",
+         "DEVIATION [S] 2.3 (paper silent): turning in towards a contact (held reading below the setpoint) "
+         "is scaled by max(0, 1 - this x that side's front sensor): with the peg already ahead, turn towards "
+         "object stops pulling the robot into it and avoid obstacle turns it away until the peg is beside "
+         "it. 0 (off): before a grasp the robot is parked facing the peg (peg on a front sensor in 64/53 % "
+         "of the pre-grasp steps, large/small; nearly still 42/30 %), 6: 2/1 % and 0/1 %, peg on the "
+         "lateral or diagonal sensor 81/83 % (probe, 4 trials); 50 trials: same 4 of 7 claims, 0 trials "
+         "at the step cap, 9 % fewer steps");
   t.real("model.turn_reference", &P::turn_reference, 0.01, Bounds::above(0), "m/s",
          "persistent turn output counted as turn-towards activity 1 for the bias to Q; circling a peg "
          "at 0.03 m/s needs ~0.012-0.018 m/s per wheel for seconds (0.02 left steady circling at "
@@ -140,9 +158,10 @@ ParamTable<SmmParams> build() {
   t.real("model.approach_max", &P::approach_max, 0.55, Bounds::open(0, 1), "fraction of 1023",
          "approach window, near end (~10.5 mm): closer than this the robot backs off before lowering "
          "and while creeping");
-  t.real("model.centre_tolerance", &P::centre_tolerance, 0.15, Bounds::open(0, 1), "1",
+  t.real("model.centre_tolerance", &P::centre_tolerance, 0.07, Bounds::open(0, 1), "1",
          "centred when |x2 - x3| / (x2 + x3) is below this: a 3 cm peg leaves only ~6 mm to each "
-         "finger of the 42 mm opening, so the balance must be tight");
+         "finger of the 42 mm opening, so the balance must be tight (0.15: a robot coming from the side "
+         "ended orienting while still turning and closed the fingers on a 3 cm peg's edge, no grip)");
   t.real("model.creep_speed", &P::creep_speed, 0.01, Bounds::at_least(0), "m/s",
          "slow approach with the lowered gripper until the barrier sees the peg; also the speed of "
          "backing off (too close before lowering, and while releasing)");

@@ -31,6 +31,8 @@ struct SmmParams {
   double stall_speed = 0;            // m/s, |low-passed forward| and |low-passed omega| below this = stalled
   double stall_front = 0;            // fraction of 1023, low-passed front proximity needed to count as stalled
   int stall_escape_steps = 0;        // steps of the escape turn
+  double stall_escape_growth = 1;    // escape re-triggered soon after the last one lasts this x longer (1 = off)
+  int arm_stuck_backoff_steps = 0;   // steps: cap of the arm-stuck back-off (0 = unlimited)
   double stall_turn = 0;             // m/s per wheel, escape turn on the spot
   double stall_tau = 1;              // s, low-pass of the stall detector
 
@@ -42,6 +44,7 @@ struct SmmParams {
   double turn_memory = 0;           // 1/step retention of the contact trace
   double turn_slowdown = 0;         // m/s taken off both wheels while in contact
   double turn_diagonal_weight = 0;
+  double turn_in_front_inhibition = 0;  // 1: turning in is scaled by max(0, 1 - this x front sensor of that side)
   bool smm_gate_persistent_turn = true;  // SOM learning and trace gated by contact x persistent turn
   double leave_turn_inhibition = 0;  // 1: turn towards object is scaled by (1 - this * L)  // 1: the held side reading is max(x_lateral, this * x_diagonal)
   double turn_reference = 0;        // m/s: turn output that counts as activity 1 (bias to Q)

@@ -58,7 +58,8 @@ TEST(SmmWorldCircling, KeepsALateralSensorOnAndGoesRound) {
       const double gap = std::hypot(pose.x - w.objects()[0].x, pose.y - w.objects()[0].y) - 0.0275 - r;
       std::printf("%s peg on the %s: lateral on %d/%d steps, turned %.1f rad, mean omega %.4f m/s, final gap %.3f m\n",
                   kind ? "large" : "small", side > 0 ? "left " : "right", on, steps, turned, omega_sum / steps, gap);
-      // measured with the defaults: 381-400/400 lateral contact; turned 5.3-7.5 rad in 40 s. With the
+      // measured with the defaults (15 Dec, turning in fading with the front sensor): 400/400 lateral
+      // contact, turned 6.5-8.4 rad in 40 s (before it: 381-400/400, 5.3-7.5 rad). With the
       // slow contact speed of 13 Dec (forward_speed 0.03, turn_slowdown 0.02: ~0.01 m/s along the
       // peg) the robot goes round about once in 40 s; without the stall reaction (stall_steps 0) it
       // then stopped beside the peg in 3 of these 4 cases (2.4-7.0 rad). forward_speed 0.04 /

@@ -134,7 +134,7 @@ int main(int argc, char** argv) {
   std::string report_dir, report_format = "png";
   bool report_quiet = false;
   report->add_option("RUN_DIR", report_dir, "a finished run folder (of `run` or `merge`)")->required();
-  report->add_option("--format", report_format, "figure format of the gnuplot figures")
+  report->add_option("--format", report_format, "figure format (every figure)")
       ->check(CLI::IsMember({"png", "svg"}))
       ->capture_default_str();
   report->add_flag("--quiet,-q", report_quiet, "do not print the claims");

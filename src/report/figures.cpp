@@ -109,13 +109,84 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
   return figs;
 }
 
-// Fig 6: top views of trial `trial` early and late, drawn on the arena with OpenCV.
-Figure fig6(const RunData& run, const fs::path& dir, long trial) {
+// Figs 5 and 6 are drawn once onto a Canvas: OpenCV pixels written as PNG, or the same shapes as SVG.
+class Canvas {
+ public:
+  Canvas(int width, int height, const std::string& format) : svg_(format == "svg") {
+    if (!svg_)
+      png_ = cv::Mat(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+    else
+      out_ = fmt::format(
+          "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+          "width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\">\n"
+          "<rect width=\"{0}\" height=\"{1}\" fill=\"#ffffff\"/>\n",
+          width, height);
+  }
+  // thickness cv::FILLED fills
+  void rect(cv::Point a, cv::Point b, const cv::Scalar& c, int thickness) {
+    if (!svg_) return cv::rectangle(png_, a, b, c, thickness);
+    out_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" {}/>\n", std::min(a.x, b.x),
+                        std::min(a.y, b.y), std::abs(b.x - a.x), std::abs(b.y - a.y), paint(c, thickness));
+  }
+  void circle(cv::Point at, int r, const cv::Scalar& c, int thickness, int line = cv::LINE_8) {
+    if (!svg_) return cv::circle(png_, at, r, c, thickness, line);
+    out_ += fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"{}\" {}/>\n", at.x, at.y, r, paint(c, thickness));
+  }
+  void polyline(const std::vector<cv::Point>& points, const cv::Scalar& c) {
+    if (!svg_) return cv::polylines(png_, points, false, c, 1, cv::LINE_AA);
+    out_ += "<polyline points=\"";
+    for (const auto& p : points) out_ += fmt::format("{},{} ", p.x, p.y);
+    out_ += fmt::format("\" {}/>\n", paint(c, 1));
+  }
+  // `at` is the left end of the baseline, as in cv::putText
+  void text(const std::string& s, cv::Point at, double scale, const cv::Scalar& c) {
+    if (!svg_) return cv::putText(png_, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, c, 1, cv::LINE_AA);
+    std::string escaped;
+    for (char ch : s) escaped += ch == '&' ? "&amp;" : ch == '<' ? "&lt;" : ch == '>' ? "&gt;" : std::string(1, ch);
+    out_ +=
+        fmt::format("<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{:.1f}\" fill=\"{}\">{}</text>\n",
+                    at.x, at.y, 30 * scale, hex(c), escaped);
+  }
+  // a BGR image with each pixel drawn as a cell x cell square, top left at `at`
+  void image(const cv::Mat& bgr, cv::Point at, int cell) {
+    if (!svg_) {
+      cv::Mat big;
+      cv::resize(bgr, big, cv::Size(bgr.cols * cell, bgr.rows * cell), 0, 0, cv::INTER_NEAREST);
+      return big.copyTo(png_(cv::Rect(at.x, at.y, big.cols, big.rows)));
+    }
+    for (int r = 0; r < bgr.rows; ++r)
+      for (int col = 0; col < bgr.cols; ++col) {
+        const auto& v = bgr.at<cv::Vec3b>(r, col);
+        out_ += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n", at.x + col * cell,
+                            at.y + r * cell, cell, cell, hex(cv::Scalar(v[0], v[1], v[2])));
+      }
+  }
+  void save(const fs::path& file) const {
+    if (svg_) return output::write_atomic(file, out_ + "</svg>\n");
+    if (!cv::imwrite(file.string(), png_)) throw std::runtime_error("cannot write " + file.string());
+  }
+
+ private:
+  static std::string hex(const cv::Scalar& c) {
+    return fmt::format("#{:02x}{:02x}{:02x}", static_cast<int>(c[2]), static_cast<int>(c[1]), static_cast<int>(c[0]));
+  }
+  static std::string paint(const cv::Scalar& c, int thickness) {
+    return thickness == cv::FILLED ? fmt::format("fill=\"{}\"", hex(c))
+                                   : fmt::format("fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"", hex(c), thickness);
+  }
+  bool svg_;
+  cv::Mat png_;
+  std::string out_;
+};
+
+// Fig 6: top views of trial `trial` early and late, drawn on the arena.
+Figure fig6(const RunData& run, const fs::path& dir, const std::string& format, long trial) {
   const auto& e = run.experiment;
   const int side = 420, margin = 20;
   const double scale = (side - 2 * margin) / e.world.arena_size;
-  auto px = [&](double x, double y) {
-    return cv::Point(margin + static_cast<int>(x * scale), side - margin - static_cast<int>(y * scale));
+  auto px = [&](int panel, double x, double y) {  // panel 0 left, 1 right, below the titles
+    return cv::Point(panel * side + margin + static_cast<int>(x * scale),
+                     30 + side - margin - static_cast<int>(y * scale));
   };
   // windows: the first 6 encounters, and 6 encounters after the robot met 10 of each kind
   const auto& enc = run.table("encounters.csv");
@@ -134,12 +205,11 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
   const long before_end = ends.size() > 6 ? ends[5] : last_step / 2;
   const long after_start = ten_each >= 0 && ten_each < static_cast<long>(ends.size()) ? ends[ten_each - 1] : last_step / 2;
   const long after_end = ten_each >= 0 && ten_each + 6 < static_cast<long>(ends.size()) ? ends[ten_each + 5] : last_step;
-  cv::Mat canvas(side + 30, 2 * side, CV_8UC3, cv::Scalar(255, 255, 255));
+  Canvas canvas(2 * side, side + 30, format);
   const auto& objs = run.table("objects.csv");
   const auto& traj = run.table("trajectory.csv");
   for (int panel = 0; panel < 2; ++panel) {
-    cv::Mat p = canvas(cv::Rect(panel * side, 30, side, side));
-    cv::rectangle(p, px(0, e.world.arena_size), px(e.world.arena_size, 0), cv::Scalar(60, 60, 60), 3);
+    canvas.rect(px(panel, 0, e.world.arena_size), px(panel, e.world.arena_size, 0), cv::Scalar(60, 60, 60), 3);
     const long from = panel == 0 ? 0 : after_start, to = panel == 0 ? before_end : after_end;
     // the layout written last at or before the window's start (folders before 15 Dec: the start only)
     const bool stepped = std::find(objs.header.begin(), objs.header.end(), "step") != objs.header.end();
@@ -153,35 +223,33 @@ Figure fig6(const RunData& run, const fs::path& dir, long trial) {
       bool striped = false;
       for (const auto& k : e.objects)
         if (k.name == kind) d = k.diameter, striped = k.surface == "striped";
-      const auto c = px(objs.number(i, "x"), objs.number(i, "y"));
+      const auto c = px(panel, objs.number(i, "x"), objs.number(i, "y"));
       const int r = std::max(3, static_cast<int>(0.5 * d * scale));
-      cv::circle(p, c, r, striped ? cv::Scalar(120, 120, 120) : cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
-      cv::circle(p, c, r, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+      canvas.circle(c, r, striped ? cv::Scalar(120, 120, 120) : cv::Scalar(255, 255, 255), cv::FILLED, cv::LINE_AA);
+      canvas.circle(c, r, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
     }
     std::vector<cv::Point> path;
     for (std::size_t i = 0; i < traj.rows.size(); ++i) {
       if (traj.number(i, "trial") != trial) continue;
       const double step = traj.number(i, "step");
       if (step < from || step > to) continue;
-      path.push_back(px(traj.number(i, "x"), traj.number(i, "y")));
-      if (traj.number(i, "gripper") > 200) cv::circle(p, path.back(), 3, cv::Scalar(30, 30, 220), cv::FILLED);
+      path.push_back(px(panel, traj.number(i, "x"), traj.number(i, "y")));
+      if (traj.number(i, "gripper") > 200) canvas.circle(path.back(), 3, cv::Scalar(30, 30, 220), cv::FILLED);
     }
-    if (path.size() > 1) cv::polylines(p, path, false, cv::Scalar(200, 90, 20), 1, cv::LINE_AA);
-    if (!path.empty()) cv::circle(p, path.front(), 5, cv::Scalar(40, 160, 40), 2);
+    if (path.size() > 1) canvas.polyline(path, cv::Scalar(200, 90, 20));
+    if (!path.empty()) canvas.circle(path.front(), 5, cv::Scalar(40, 160, 40), 2);
     const std::string title = panel == 0 ? fmt::format("before learning: steps 0-{}", to)
                                          : fmt::format("after {} of each kind: steps {}-{}", experiment::kFig6EachKind, from, to);
-    cv::putText(canvas, title, cv::Point(panel * side + 12, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
-                cv::LINE_AA);
+    canvas.text(title, cv::Point(panel * side + 12, 20), 0.5, cv::Scalar(0, 0, 0));
   }
-  cv::putText(canvas, "grey: striped, white: plain; blue path, red: gripper closed, green: start",
-              cv::Point(12, side + 24), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
-  const fs::path file = dir / "fig6.png";
-  if (!cv::imwrite(file.string(), canvas)) throw std::runtime_error("cannot write " + file.string());
-  return {"fig6.png", fmt::format("Fig 6: trajectory of trial {} before and after learning", trial)};
+  canvas.text("grey: striped, white: plain; blue path, red: gripper closed, green: start", cv::Point(12, side + 24),
+              0.42, cv::Scalar(60, 60, 60));
+  canvas.save(dir / ("fig6." + format));
+  return {"fig6." + format, fmt::format("Fig 6: trajectory of trial {} before and after learning", trial)};
 }
 
 // [S] Fig 5: mean SMM activation per group (phase x peg x circling direction) as maps.
-Figure fig5(const RunData& run, const fs::path& dir) {
+Figure fig5(const RunData& run, const fs::path& dir, const std::string& format) {
   const auto& smm = run.table("smm.csv");
   const int first = smm.column("u0");
   const int units = static_cast<int>(smm.header.size()) - first;
@@ -191,7 +259,7 @@ Figure fig5(const RunData& run, const fs::path& dir) {
   const char* kinds[] = {"small", "large"};
   const char* dirs[] = {"1", "-1"};
   const int cell = 14, pad = 24, map_px = side * cell;
-  cv::Mat canvas(2 * (map_px + pad) + 40, 2 * 2 * (map_px + pad) + 40, CV_8UC3, cv::Scalar(255, 255, 255));
+  Canvas canvas(2 * 2 * (map_px + pad) + 40, 2 * (map_px + pad) + 40, format);
   for (int ph = 0; ph < 2; ++ph)
     for (int k = 0; k < 2; ++k)
       for (int d = 0; d < 2; ++d) {
@@ -208,21 +276,18 @@ Figure fig5(const RunData& run, const fs::path& dir) {
         for (auto& m : mean) m = n ? m / n : 0, hi = std::max(hi, m);
         cv::Mat gray(side, side, CV_8UC1, cv::Scalar(0));
         for (int u = 0; u < units; ++u) gray.at<std::uint8_t>(u / side, u % side) = static_cast<std::uint8_t>(255 * mean[u] / hi);
-        cv::Mat big, colour;
-        cv::resize(gray, big, cv::Size(map_px, map_px), 0, 0, cv::INTER_NEAREST);
-        cv::applyColorMap(big, colour, cv::COLORMAP_VIRIDIS);
+        cv::Mat colour;
+        cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
         const int x = 20 + (ph * 2 + d) * (map_px + pad) + (ph ? 20 : 0), y = 40 + k * (map_px + pad);
-        colour.copyTo(canvas(cv::Rect(x, y, map_px, map_px)));
-        cv::putText(canvas, fmt::format("{} {} {} (n={})", kinds[k], d == 0 ? "left" : "right", "", n),
-                    cv::Point(x, y - 5), cv::FONT_HERSHEY_SIMPLEX, 0.38, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        canvas.image(colour, cv::Point(x, y), cell);
+        canvas.text(fmt::format("{} {} {} (n={})", kinds[k], d == 0 ? "left" : "right", "", n), cv::Point(x, y - 5),
+                    0.38, cv::Scalar(0, 0, 0));
       }
-  cv::putText(canvas, "before learning", cv::Point(20, 18), cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  cv::putText(canvas, "after learning", cv::Point(40 + 2 * (map_px + pad), 18), cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  const fs::path file = dir / "fig5.png";
-  if (!cv::imwrite(file.string(), canvas)) throw std::runtime_error("cannot write " + file.string());
-  return {"fig5.png", "Fig 5: mean SMM activation for small / large pegs, circled left / right, before and after"};
+  canvas.text("before learning", cv::Point(20, 18), 0.55, cv::Scalar(0, 0, 0));
+  canvas.text("after learning", cv::Point(40 + 2 * (map_px + pad), 18), 0.55, cv::Scalar(0, 0, 0));
+  canvas.save(dir / ("fig5." + format));
+  return {"fig5." + format,
+          "Fig 5: mean SMM activation for small / large pegs, circled left / right, before and after"};
 }
 
 }  // namespace
@@ -231,9 +296,10 @@ std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const
   std::vector<Figure> figs;
   const auto ids = run.trial_ids();
   const long trial = ids.empty() ? 0 : static_cast<long>(ids.front());
-  figs.push_back(fig6(run, dir, trial));
+  const std::string ext = format == "svg" ? "svg" : "png";
+  figs.push_back(fig6(run, dir, ext, trial));
   if (run.experiment.run.model == "smm") {
-    figs.push_back(fig5(run, dir));
+    figs.push_back(fig5(run, dir, ext));
     return figs;
   }
   if (!have_gnuplot()) {

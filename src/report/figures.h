@@ -1,5 +1,5 @@
 // src/report/figures.h: the papers' figures from a run folder: gnuplot for curves (Figs 7-11),
-// OpenCV for the arena top views (Fig 6) and the SMM activation maps ([S] Fig 5).
+// OpenCV (PNG) or plain SVG for the arena top views (Fig 6) and the SMM activation maps ([S] Fig 5).
 #pragma once
 #include <filesystem>
 #include <string>
@@ -14,8 +14,8 @@ struct Figure {
   std::string caption;
 };
 
-// Writes the figures into `dir`; `format` is "png" or "svg" (the OpenCV figures are always PNG).
-// If gnuplot is missing, the gnuplot figures are skipped and `note` says so.
+// Writes the figures into `dir`, all in `format` ("png" or "svg"). If gnuplot is missing, the
+// gnuplot figures are skipped and `note` says so.
 std::vector<Figure> write_figures(const RunData& run, const std::filesystem::path& dir, const std::string& format,
                                   std::string& note);
 

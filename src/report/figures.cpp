@@ -297,6 +297,9 @@ std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const
   const auto ids = run.trial_ids();
   const long trial = ids.empty() ? 0 : static_cast<long>(ids.front());
   const std::string ext = format == "svg" ? "svg" : "png";
+  // an earlier report's figures (either format) would be left beside these, unlinked
+  for (const char* name : {"fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11"})
+    for (const char* e : {".png", ".svg"}) fs::remove(dir / (name + std::string(e)));
   figs.push_back(fig6(run, dir, ext, trial));
   if (run.experiment.run.model == "smm") {
     figs.push_back(fig5(run, dir, ext));

@@ -14,8 +14,9 @@ struct Figure {
   std::string caption;
 };
 
-// Writes the figures into `dir`, all in `format` ("png" or "svg"). If gnuplot is missing, the
-// gnuplot figures are skipped and `note` says so.
+// Writes the figures into `dir`, all in `format` ("png" or "svg"), after removing the figure files
+// of an earlier report there (fig5-fig11, either format). If gnuplot is missing, the gnuplot
+// figures are skipped and `note` says so.
 std::vector<Figure> write_figures(const RunData& run, const std::filesystem::path& dir, const std::string& format,
                                   std::string& note);
 

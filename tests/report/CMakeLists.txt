@@ -4,3 +4,8 @@ foreach(m h s)
   add_test(NAME report.fixture_${m}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report.sh $<TARGET_FILE:categorize> ${CMAKE_CURRENT_SOURCE_DIR} ${m})
 endforeach()
+# png then svg then png into one report folder: only the last format's figures are left
+foreach(m h s)
+  add_test(NAME report.formats_${m}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formats.sh $<TARGET_FILE:categorize> ${CMAKE_CURRENT_SOURCE_DIR} ${m})
+endforeach()

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Reports a copy of tests/report/fixture-M as PNG, then as SVG, then as PNG again: each time only
+# that format's figures are left (a file of the user's is kept), every figure report.md links
+# exists, and the OpenCV-drawn figures (Fig 6, [S] Fig 5) are SVG when asked for.
+set -euo pipefail
+bin=$1
+here=$2
+m=$3
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+cp -r "$here/fixture-$m" "$tmp/run"
+out=$tmp/run/report
+check() {  # format, other format
+  local left linked
+  left=$(cd "$out" && ls fig*."$2" 2>/dev/null || true)
+  [ -z "$left" ] || fail "after --format $1, figures of the other format are left: $left"
+  linked=$(sed -n 's/^!\[.*\](\(.*\))$/\1/p' "$out/report.md")
+  [ -n "$linked" ] || fail "report.md links no figure"
+  for f in $linked; do
+    [ -f "$out/$f" ] || fail "report.md links $f, which does not exist"
+    [ "${f##*.}" = "$1" ] || fail "after --format $1, report.md links $f"
+  done
+  [ -f "$out/notes.png" ] || fail "the report removed a file it does not own (notes.png)"
+}
+"$bin" report "$tmp/run" --quiet
+echo "mine" > "$out/notes.png"
+check png svg
+"$bin" report "$tmp/run" --format svg --quiet
+check svg png
+figs=fig6
+[ "$m" = s ] && figs="fig5 fig6"
+for f in $figs; do
+  head -c 5 "$out/$f.svg" | grep -q -e '^<?xml' -e '^<svg' || fail "$f.svg does not start as an SVG"
+  grep -q '</svg>' "$out/$f.svg" || fail "$f.svg has no </svg>"
+done
+"$bin" report "$tmp/run" --quiet
+check png svg
+echo "report $m: png, svg, png again: only that format's figures, every linked figure exists"

@@ -280,7 +280,7 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format) 
         cv::applyColorMap(gray, colour, cv::COLORMAP_VIRIDIS);
         const int x = 20 + (ph * 2 + d) * (map_px + pad) + (ph ? 20 : 0), y = 40 + k * (map_px + pad);
         canvas.image(colour, cv::Point(x, y), cell);
-        canvas.text(fmt::format("{} {} {} (n={})", kinds[k], d == 0 ? "left" : "right", "", n), cv::Point(x, y - 5),
+        canvas.text(fmt::format("{} {} (n={})", kinds[k], d == 0 ? "left" : "right", n), cv::Point(x, y - 5),
                     0.38, cv::Scalar(0, 0, 0));
       }
   canvas.text("before learning", cv::Point(20, 18), 0.55, cv::Scalar(0, 0, 0));

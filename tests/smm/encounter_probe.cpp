@@ -41,16 +41,22 @@ int main(int argc, char** argv) {
   long start = 0, circ = 0;
   double qmax = 0, lmax = 0, x0 = 0, y0 = 0;
   int attempts = 0, lowered = 0, last_phase = 0, dir_sum = 0;
+  double head_turn = 0, prev_heading = 0;  // signed heading turned over the circling steps before the first grasp movement
   bool gripped = false;
   int measured[8]{};
   std::string chain;
   double in_sum[18]{}, in_last[18]{};  // SMM input summed over the circling steps, and the last one
-  // SMM_ENC_INPUTS=FILE appends per encounter: phase kind direction circ mean-input(18) last-input(18)
+  double in_pre[18]{};                 // ... summed over the circling steps before the first grasp movement
+  long circ_pre = 0;
+  // SMM_ENC_INPUTS=FILE appends per encounter: trial phase kind direction circ mean-input(18) last-input(18)
+  //   attempts circ-before-first-grasp mean-input-before-first-grasp(18)
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {
-    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0);
+    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0), std::fill(in_pre, in_pre + 18, 0.0);
+    circ_pre = 0;
     current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
+    head_turn = 0;
     chain.clear();
     x0 = w.objects()[i].x, y0 = w.objects()[i].y;
   };
@@ -63,15 +69,19 @@ int main(int argc, char** argv) {
         other = std::min(other, std::hypot(w.objects()[j].x - x0, w.objects()[j].y - y0));
     const double wall = std::min({x0, y0, size - x0, size - y0});
     const int kind = o.kind;
-    std::printf("%6ld %-8s %-5s circ %4ld dur %5ld q %.2f L %.2f att %d low %d %-9s moved %5.1f wall %5.1f other %5.1f dir %+4d %-7s %s\n",
+    std::printf("%6ld %-8s %-5s circ %4ld dur %5ld q %.2f L %.2f att %d low %d %-9s moved %5.1f wall %5.1f other %5.1f dir %+4d "
+                "turned %+.3f %-7s %s\n",
                 start, phase == 0 ? "before" : phase == 1 ? "learning" : "after", w.kinds()[kind].name.c_str(), circ,
                 w.steps() - start, qmax, lmax, attempts, lowered, collected ? "collected" : gripped ? "gripped" : "left",
-                1000 * std::hypot(o.x - x0, o.y - y0), 1000 * wall, 1000 * other, dir_sum, why, chain.c_str());
+                1000 * std::hypot(o.x - x0, o.y - y0), 1000 * wall, 1000 * other, dir_sum, head_turn, why, chain.c_str());
     ++stats[phase][kind][grasped ? 1 : 0];
     if (inputs && circ > 0) {
       std::fprintf(inputs, "%d %d %s %d %ld", trial, phase, w.kinds()[kind].name.c_str(), dir_sum > 0 ? 1 : -1, circ);
       for (double x : in_sum) std::fprintf(inputs, " %.3f", x / static_cast<double>(circ));
       for (double x : in_last) std::fprintf(inputs, " %.3f", x);
+      // then: attempts, circling steps before the first grasp movement, mean input over them (18)
+      std::fprintf(inputs, " %d %ld", attempts, circ_pre);
+      for (double x : in_pre) std::fprintf(inputs, " %.3f", circ_pre > 0 ? x / static_cast<double>(circ_pre) : 0.0);
       std::fprintf(inputs, "\n");
     }
     current = -1;
@@ -109,6 +119,8 @@ int main(int argc, char** argv) {
     }
     w.step(cmd);
     const auto pose = w.robot_pose();
+    const double dheading = std::remainder(pose.heading - prev_heading, 2 * M_PI);
+    prev_heading = pose.heading;
     const auto& objects = w.objects();
     if (current >= 0) {
       const auto& o = objects[current];
@@ -136,6 +148,10 @@ int main(int argc, char** argv) {
     if (current >= 0) {
       if (gripping == current) gripped = true;
       if (p.circling) {
+        if (attempts == 0) {
+          head_turn += dheading, ++circ_pre;
+          for (int d = 0; d < 18 && d < m.input().size(); ++d) in_pre[d] += m.input()[d];
+        }
         ++circ, dir_sum += p.direction;
         for (int d = 0; d < 18 && d < m.input().size(); ++d) in_sum[d] += m.input()[d], in_last[d] = m.input()[d];
       }

@@ -41,9 +41,9 @@ const char* kCommon =
     "set autoscale xfix\n"
     "set key top left box opaque\n";
 
-std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std::string& fmtx, long trial) {
+// ext: "png" or "svg"
+std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std::string& ext, long trial) {
   std::vector<Figure> figs;
-  const std::string ext = fmtx == "svg" ? "svg" : "png";
   const std::string plain = run.experiment.run.stop_kind;
   gnuplot(dir, "fig7",
           fmt::format("{}\nset output 'fig7.{}'\n{}"
@@ -55,7 +55,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
                       "notitle, \\\n"
                       "  '' skip 1 using 1:2 with linespoints pt 7 ps 0.6 lw 2 lc rgb '#2040c0' title 'explored', \\\n"
                       "  '' skip 1 using 1:4 with linespoints pt 5 ps 0.6 lw 2 lc rgb '#c03020' title 'ignored'\n",
-                      terminal(fmtx, 800, 500), ext, kCommon, plain, run.trial_ids().size(), plain));
+                      terminal(ext, 800, 500), ext, kCommon, plain, run.trial_ids().size(), plain));
   figs.push_back({"fig7." + ext, "Fig 7: cumulative number of explored and ignored non-conductive objects"});
   const std::string sel = fmt::format("($1=={}?", trial);
   gnuplot(dir, "fig8",
@@ -67,7 +67,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
                       "set ylabel 'correlation'\nset yrange [-1.05:1.05]\n"
                       "plot '../sync.csv' skip 1 using 2:{}$5:1/0) with lines lw 1.5 lc rgb '#404040' title "
                       "'corr(V1H1, V9H9), sliding window'\nunset multiplot\n",
-                      terminal(fmtx, 800, 700), ext, kCommon, trial, sel, sel, sel));
+                      terminal(ext, 800, 700), ext, kCommon, trial, sel, sel, sel));
   figs.push_back({"fig8." + ext, "Fig 8: synchronisation V1H1, V9H9 and their sliding correlation"});
   gnuplot(dir, "fig9",
           fmt::format("{}\nset output 'fig9.{}'\n{}set multiplot layout 2,1 title 'Fig 9: HA2 and VA2 inhibitory "
@@ -78,7 +78,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
                       "set ylabel 'correlation'\nset yrange [-1.05:1.05]\n"
                       "plot '../sync.csv' skip 1 using 2:{}$7:1/0) with lines lw 1.5 lc rgb '#404040' title "
                       "'corr(HA2 inh, VA2 inh), sliding window'\nunset multiplot\n",
-                      terminal(fmtx, 800, 700), ext, kCommon, trial, sel, sel));
+                      terminal(ext, 800, 700), ext, kCommon, trial, sel, sel));
   figs.push_back({"fig9." + ext, "Fig 9: synchronisation of the inhibitory populations of HA2 and VA2"});
   auto lines = [&](std::initializer_list<std::pair<int, const char*>> cols) {
     std::string s = "plot ";
@@ -94,7 +94,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
           fmt::format("{}\nset output 'fig10.{}'\n{}set multiplot layout 2,1 title 'Fig 10: reentrant weights "
                       "(trial {})'\nset xlabel 'objects explored'\nset ylabel 'mean weight onto V'\n{}"
                       "set ylabel 'mean weight onto H'\n{}unset multiplot\n",
-                      terminal(fmtx, 800, 700), ext, kCommon, trial,
+                      terminal(ext, 800, 700), ext, kCommon, trial,
                       lines({{4, "V1H1"}, {5, "V9H9"}, {6, "V1H9"}, {7, "V9H1"}}),
                       lines({{8, "H1V1"}, {9, "H9V9"}, {10, "H1V9"}, {11, "H9V1"}})));
   figs.push_back({"fig10." + ext, "Fig 10: weights between the visual and haptic feature maps"});
@@ -102,7 +102,7 @@ std::vector<Figure> h_figures(const RunData& run, const fs::path& dir, const std
           fmt::format("{}\nset output 'fig11.{}'\n{}set multiplot layout 2,1 title 'Fig 11: feature map -> "
                       "attention map weights (trial {})'\nset xlabel 'objects explored'\nset ylabel 'mean weight'\n{}{}"
                       "unset multiplot\n",
-                      terminal(fmtx, 800, 700), ext, kCommon, trial,
+                      terminal(ext, 800, 700), ext, kCommon, trial,
                       lines({{14, "H1 -> HA2 inh"}, {15, "H9 -> HA2 exc"}}),
                       lines({{12, "V1 -> VA2 inh"}, {13, "V9 -> VA2 exc"}})));
   figs.push_back({"fig11." + ext, "Fig 11: weights from the feature maps onto the attention populations"});
@@ -309,7 +309,7 @@ std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const
     note = "gnuplot was not found, so Figs 7-11 were not drawn (scripts/install-deps.sh installs gnuplot-nox).";
     return figs;
   }
-  for (auto& f : h_figures(run, dir, format, trial)) figs.push_back(f);
+  for (auto& f : h_figures(run, dir, ext, trial)) figs.push_back(f);
   return figs;
 }
 

@@ -43,10 +43,10 @@ struct SmmParams {
   double turn_on_width = 0;         // fraction of 1023: softness of "on"
   double turn_memory = 0;           // 1/step retention of the contact trace
   double turn_slowdown = 0;         // m/s taken off both wheels while in contact
-  double turn_diagonal_weight = 0;
+  double turn_diagonal_weight = 0;     // 1: the held side reading is max(x_lateral, this * x_diagonal)
   double turn_in_front_inhibition = 0;  // 1: turning in is scaled by max(0, 1 - this x front sensor of that side)
   bool smm_gate_persistent_turn = true;  // SOM learning and trace gated by contact x persistent turn
-  double leave_turn_inhibition = 0;  // 1: turn towards object is scaled by (1 - this * L)  // 1: the held side reading is max(x_lateral, this * x_diagonal)
+  double leave_turn_inhibition = 0;  // 1: turn towards object is scaled by (1 - this * L)
   double turn_reference = 0;        // m/s: turn output that counts as activity 1 (bias to Q)
   double turn_persistence_tau = 0;  // s: low-pass of the turn output before it feeds Q
 

@@ -248,9 +248,14 @@ Figure fig6(const RunData& run, const fs::path& dir, const std::string& format, 
   return {"fig6." + format, fmt::format("Fig 6: trajectory of trial {} before and after learning", trial)};
 }
 
-// [S] Fig 5: mean SMM activation per group (phase x peg x circling direction) as maps.
-Figure fig5(const RunData& run, const fs::path& dir, const std::string& format) {
+// [S] Fig 5: mean SMM activation per group (phase x peg x circling direction) as maps, for one
+// trial (each trial's map starts from its own random weights, so units of different trials do not
+// correspond). Each encounter's activation counts relative to its own peak: before learning the map's random weights
+// are far from every input and its activations are ~1e-20, after learning they are ~1, so raw means
+// would show only the after maps.
+Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, long trial) {
   const auto& smm = run.table("smm.csv");
+  const int c_trial = smm.column("trial");
   const int first = smm.column("u0");
   const int units = static_cast<int>(smm.header.size()) - first;
   int side = 1;
@@ -266,10 +271,13 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format) 
         std::vector<double> mean(units, 0.0);
         int n = 0;
         for (const auto& row : smm.rows) {
-          if (row[smm.column("phase")] != phases[ph] || row[smm.column("kind")] != kinds[k] ||
-              row[smm.column("direction")] != dirs[d])
+          if (std::stol(row[c_trial]) != trial || row[smm.column("phase")] != phases[ph] ||
+              row[smm.column("kind")] != kinds[k] || row[smm.column("direction")] != dirs[d])
             continue;
-          for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]);
+          double peak = 0;
+          for (int u = 0; u < units; ++u) peak = std::max(peak, std::stod(row[first + u]));
+          if (peak > 0)
+            for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]) / peak;
           ++n;
         }
         double hi = 1e-12;
@@ -287,7 +295,8 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format) 
   canvas.text("after learning", cv::Point(40 + 2 * (map_px + pad), 18), 0.55, cv::Scalar(0, 0, 0));
   canvas.save(dir / ("fig5." + format));
   return {"fig5." + format,
-          "Fig 5: mean SMM activation for small / large pegs, circled left / right, before and after"};
+          fmt::format("Fig 5: mean SMM activation of trial {} (each encounter relative to its peak) for small / large "
+                      "pegs, circled left / right, before and after", trial)};
 }
 
 }  // namespace
@@ -302,7 +311,7 @@ std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const
     for (const char* e : {".png", ".svg"}) fs::remove(dir / (name + std::string(e)));
   figs.push_back(fig6(run, dir, ext, trial));
   if (run.experiment.run.model == "smm") {
-    figs.push_back(fig5(run, dir, ext));
+    figs.push_back(fig5(run, dir, ext, trial));
     return figs;
   }
   if (!have_gnuplot()) {

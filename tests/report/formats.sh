@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reports a copy of tests/report/fixture-M as PNG, then as SVG, then as PNG again: each time only
 # that format's figures are left (a file of the user's is kept), every figure report.md links
-# exists, and the OpenCV-drawn figures (Fig 6, [S] Fig 5) are SVG when asked for.
+# exists, and the OpenCV-drawn figures (Fig 6, [S] Fig 5) are SVG when asked for; [S] Fig 5 draws
+# every group of trial 0 that has encounters, before learning too.
 set -euo pipefail
 bin=$1
 here=$2
@@ -34,6 +35,16 @@ for f in $figs; do
   head -c 5 "$out/$f.svg" | grep -q -e '^<?xml' -e '^<svg' || fail "$f.svg does not start as an SVG"
   grep -q '</svg>' "$out/$f.svg" || fail "$f.svg has no </svg>"
 done
+if [ "$m" = s ]; then
+  # Fig 5 shows trial 0, each panel scaled to its own peak (viridis top #fde725), each encounter
+  # relative to its own peak: the fixture's trial 0 has 6 of the 8 groups (no small-right before, no
+  # small-left after), and its before-learning activations are ~1e-20 (random map), so raw means
+  # would leave the before panels blank
+  peaks=$(awk -F'"' '/<rect x=/ && /width="14"/ && /#fde725/ {
+      x = $2; y = $4; col = x < 368 ? int((x - 20) / 164) : 2 + int((x - 368) / 164)
+      print col "," int((y - 40) / 164) }' "$out/fig5.svg" | sort -u | tr '\n' ' ')
+  [ "$peaks" = "0,0 0,1 1,1 2,1 3,0 3,1 " ] || fail "fig5.svg: panels holding their peak colour: '$peaks'"
+fi
 "$bin" report "$tmp/run" --quiet
 check png svg
 echo "report $m: png, svg, png again: only that format's figures, every linked figure exists"

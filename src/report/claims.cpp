@@ -209,10 +209,15 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
     std::vector<int> both, either;
     std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(either));
-    return either.empty() ? 0.0 : static_cast<double>(both.size()) / static_cast<double>(either.size());
+    // no winner at all: the trial has no overlap to measure (NaN, left out of the mean)
+    return either.empty() ? std::nan("") : static_cast<double>(both.size()) / static_cast<double>(either.size());
   };
   std::vector<double> before, after;
-  for (const auto trial : run.trial_ids(true)) before.push_back(overlap(trial, "before")), after.push_back(overlap(trial, "after"));
+  for (const auto trial : run.trial_ids(true)) {
+    const double b = overlap(trial, "before"), a = overlap(trial, "after");
+    if (!std::isnan(b)) before.push_back(b);
+    if (!std::isnan(a)) after.push_back(a);
+  }
   const auto sb5 = stat(before), sa5 = stat(after);
   out.push_back({"Fig 5", "SMM winners of small and large pegs overlap before (Jaccard >= 0.3) and little after (<= 0.15)",
                  "indistinguishable -> four distinct clusters",

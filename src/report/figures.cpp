@@ -250,9 +250,10 @@ Figure fig6(const RunData& run, const fs::path& dir, const std::string& format, 
 
 // [S] Fig 5: mean SMM activation per group (phase x peg x circling direction) as maps, for one
 // trial (each trial's map starts from its own random weights, so units of different trials do not
-// correspond). Each encounter's activation counts relative to its own peak: before learning the map's random weights
-// are far from every input and its activations are ~1e-20, after learning they are ~1, so raw means
-// would show only the after maps.
+// correspond), each panel scaled to its own maximum. Each encounter counts relative to its own
+// peak: before learning the random weights are far from every input and the peaks are 1e-45..1e-6
+// (median ~1e-29; some underflow to 0 and have no winner), after learning ~1, so raw means would
+// show only the after maps.
 Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, long trial) {
   const auto& smm = run.table("smm.csv");
   const int c_trial = smm.column("trial");
@@ -276,8 +277,8 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, 
             continue;
           double peak = 0;
           for (int u = 0; u < units; ++u) peak = std::max(peak, std::stod(row[first + u]));
-          if (peak > 0)
-            for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]) / peak;
+          if (peak <= 0) continue;  // no active unit: no winner (as the Fig 5 claim counts)
+          for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]) / peak;
           ++n;
         }
         double hi = 1e-12;
@@ -295,15 +296,16 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, 
   canvas.text("after learning", cv::Point(40 + 2 * (map_px + pad), 18), 0.55, cv::Scalar(0, 0, 0));
   canvas.save(dir / ("fig5." + format));
   return {"fig5." + format,
-          fmt::format("Fig 5: mean SMM activation of trial {} (each encounter relative to its peak) for small / large "
-                      "pegs, circled left / right, before and after", trial)};
+          fmt::format("Fig 5: mean SMM activation of trial {} (each encounter relative to its peak, each panel to its "
+                      "maximum) for small / large pegs, circled left / right, before and after", trial)};
 }
 
 }  // namespace
 
 std::vector<Figure> write_figures(const RunData& run, const fs::path& dir, const std::string& format, std::string& note) {
   std::vector<Figure> figs;
-  const auto ids = run.trial_ids();
+  // the first trial that finished (a failed one may lack its later phases)
+  const auto ok = run.trial_ids(true), ids = ok.empty() ? run.trial_ids() : ok;
   const long trial = ids.empty() ? 0 : static_cast<long>(ids.front());
   const std::string ext = format == "svg" ? "svg" : "png";
   // an earlier report's figures (either format) would be left beside these, unlinked

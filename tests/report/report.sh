@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reports the committed fixture run folder tests/report/fixture-M and compares report.md with
 # tests/report/expected-M.md byte for byte; checks every figure; then removes a CSV and expects
-# the exact message. Regenerate the fixtures and expectations with: make golden
+# the exact message; with trial 0 failed the figures show trial 1. Regenerate the fixtures and expectations with: make golden
 set -euo pipefail
 bin=$1
 here=$2
@@ -31,6 +31,13 @@ else
   sed -i '2,$ s/,ok,/,failed,/' "$tmp/failed/trials.csv"
   "$bin" report "$tmp/failed" --quiet
   grep -q "^0 of 7 claims hold" "$tmp/failed/report/report.md" || fail "a claim holds on a run whose trials all failed"
+  # the figures show the first trial that finished
+  cp -r "$here/fixture-s" "$tmp/first-failed"
+  sed -i '2 s/,ok,/,failed,/' "$tmp/first-failed/trials.csv"
+  "$bin" report "$tmp/first-failed" --quiet
+  grep -q "^\*Fig 5: mean SMM activation of trial 1 " "$tmp/first-failed/report/report.md" &&
+    grep -q "^\*Fig 6: trajectory of trial 1 " "$tmp/first-failed/report/report.md" ||
+    fail "with trial 0 failed, Figs 5 and 6 should show trial 1"
   missing=table1.csv
 fi
 rm "$tmp/run/$missing"

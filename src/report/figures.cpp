@@ -256,8 +256,8 @@ Figure fig6(const RunData& run, const fs::path& dir, const std::string& format, 
 // show only the after maps.
 Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, long trial) {
   const auto& smm = run.table("smm.csv");
-  const int c_trial = smm.column("trial");
-  const int first = smm.column("u0");
+  const int c_trial = smm.column("trial"), c_phase = smm.column("phase"), c_kind = smm.column("kind"),
+            c_dir = smm.column("direction"), first = smm.column("u0");
   const int units = static_cast<int>(smm.header.size()) - first;
   int side = 1;
   while (side * side < units) ++side;
@@ -272,8 +272,8 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, 
         std::vector<double> mean(units, 0.0);
         int n = 0;
         for (const auto& row : smm.rows) {
-          if (std::stol(row[c_trial]) != trial || row[smm.column("phase")] != phases[ph] ||
-              row[smm.column("kind")] != kinds[k] || row[smm.column("direction")] != dirs[d])
+          if (std::stol(row[c_trial]) != trial || row[c_phase] != phases[ph] || row[c_kind] != kinds[k] ||
+              row[c_dir] != dirs[d])
             continue;
           double peak = 0;
           for (int u = 0; u < units; ++u) peak = std::max(peak, std::stod(row[first + u]));

@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""How well could anything tell a small from a large peg from what the [S] map is fed before a grasp?
+
+Dev analysis, not part of the build (needs python3-numpy: apt-get install python3-numpy).
+Input: the per-encounter lines that `smm_encounter_probe` appends to $SMM_ENC_INPUTS, e.g.
+  SMM_ENC_INPUTS=/tmp/in0.txt build/tests/smm/smm_encounter_probe experiments/graspable-pegs.toml 0 3
+  docs/variants/s_pregrasp_separability.py /tmp/in*.txt
+Line: trial phase kind dir circ, 18 mean inputs over the circling, 18 last inputs, attempts,
+circling steps before the first grasp movement, 18 mean inputs over those steps (the map's input
+is 9 wide with model.smm_omega_average: IR 0..7 / smm_ir_scale, mean omega / smm_omega_scale).
+Inputs are mirrored to one contact side. Prints balanced leave-one-out accuracy, large vs small
+(chance 0.5), of a nearest-centroid, a linear discriminant (LDA) and a 7-nearest-neighbour read-out.
+"""
+import sys
+
+import numpy as np
+
+MIRROR = [5, 4, 3, 2, 1, 0, 7, 6]
+OFFSET = {"pre": 43, "whole": 5}
+
+
+def features(t, block):
+    x = np.array([float(v) for v in t[OFFSET[block]:OFFSET[block] + 9]])
+    return x if int(t[3]) > 0 else np.concatenate([x[MIRROR], [-x[8]]])
+
+
+def balanced(ok, y):
+    return 0.5 * (ok[y == 0].mean() + ok[y == 1].mean())
+
+
+def predict(X, y, i, kind):
+    keep = np.arange(len(y)) != i
+    Xa, ya = X[keep], y[keep]
+    mu = [Xa[ya == c].mean(0) for c in (0, 1)]
+    if kind == "centroid":
+        return int(np.sum((X[i] - mu[1]) ** 2) < np.sum((X[i] - mu[0]) ** 2))
+    if kind == "lda":  # pooled covariance, 1 % shrinkage
+        S = sum(np.cov(Xa[ya == c].T) * (np.sum(ya == c) - 1) for c in (0, 1)) / (len(ya) - 2)
+        S += 0.01 * np.trace(S) / len(S) * np.eye(len(S))
+        w = np.linalg.solve(S, mu[1] - mu[0])
+        return int(X[i] @ w > w @ (mu[0] + mu[1]) / 2)
+    d = np.sum((Xa - X[i]) ** 2, 1)  # 7 nearest, votes weighted by inverse class frequency
+    near = ya[np.argsort(d)[:7]]
+    return int(np.sum(near == 1) / np.sum(ya == 1) > np.sum(near == 0) / np.sum(ya == 0))
+
+
+def report(label, sel, block):
+    y = np.array([int(t[2] == "small") for t in sel])
+    if len(y) < 20 or min(y.sum(), len(y) - y.sum()) < 5:
+        return
+    X = np.array([features(t, block) for t in sel])
+    acc = {k: balanced(np.array([predict(X, y, i, k) == y[i] for i in range(len(y))]), y)
+           for k in ("centroid", "lda", "knn7")}
+    print(f"{label:34s} n {len(y):4d} (small {y.sum():3d})  " + "  ".join(f"{k} {v:.2f}" for k, v in acc.items()))
+
+
+rows = [line.split() for f in sys.argv[1:] for line in open(f)]
+rows = [t for t in rows if len(t) >= 61]
+for block, steps in (("pre", 42), ("whole", 4)):
+    for phase, name in (("0", "before"), ("1", "learning"), ("2", "after")):
+        report(f"{block}-grasp input, {name}" if block == "pre" else f"whole encounter, {name}",
+               [t for t in rows if t[1] == phase and int(t[steps]) >= 5], block)
+for lo, hi in ((5, 20), (20, 35), (35, 60)):
+    report(f"pre-grasp input, {lo}..{hi - 1} steps", [t for t in rows if lo <= int(t[42]) < hi], "pre")

@@ -191,11 +191,8 @@ void s_claims(const RunData& run, std::vector<Claim>& out) {
     std::map<std::string, int> total;
     for (const auto& row : smm.rows) {
       if (std::stol(row[c_trial]) != trial || row[c_phase] != phase) continue;
-      int best = 0;
-      double best_a = -1;
-      for (std::size_t u = first_unit; u < row.size(); ++u)
-        if (std::stod(row[u]) > best_a) best_a = std::stod(row[u]), best = static_cast<int>(u) - first_unit;
-      if (best_a <= 0) continue;  // no unit active (the random map before learning can be that far): no winner
+      const int best = smm_peak(row, first_unit).unit;
+      if (best < 0) continue;  // no winner
       ++wins[row[c_kind]][best];
       ++total[row[c_kind]];
     }

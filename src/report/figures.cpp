@@ -275,9 +275,8 @@ Figure fig5(const RunData& run, const fs::path& dir, const std::string& format, 
           if (std::stol(row[c_trial]) != trial || row[c_phase] != phases[ph] || row[c_kind] != kinds[k] ||
               row[c_dir] != dirs[d])
             continue;
-          double peak = 0;
-          for (int u = 0; u < units; ++u) peak = std::max(peak, std::stod(row[first + u]));
-          if (peak <= 0) continue;  // no active unit: no winner (as the Fig 5 claim counts)
+          const double peak = smm_peak(row, first).activation;
+          if (peak <= 0) continue;  // no winner: left out, as the Fig 5 claim does
           for (int u = 0; u < units; ++u) mean[u] += std::stod(row[first + u]) / peak;
           ++n;
         }

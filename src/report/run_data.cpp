@@ -20,6 +20,13 @@ int Table::column(const std::string& name) const {
 
 double Table::number(std::size_t row, const std::string& name) const { return std::stod(rows[row][column(name)]); }
 
+SmmPeak smm_peak(const std::vector<std::string>& row, int first_unit) {
+  SmmPeak p;
+  for (std::size_t u = first_unit; u < row.size(); ++u)
+    if (const double a = std::stod(row[u]); a > p.activation) p = {static_cast<int>(u) - first_unit, a};
+  return p;
+}
+
 const Table& RunData::table(const std::string& file) const { return tables.at(file); }
 
 std::vector<std::int64_t> RunData::trial_ids(bool ok_only) const {

@@ -28,6 +28,15 @@ struct RunData {
   std::vector<std::int64_t> trial_ids(bool ok_only = false) const;
 };
 
+// An smm.csv row's most active unit (columns first_unit.. are the units' activations). An encounter
+// whose peak is <= 0 has no active unit and so no winner (the random map before learning can be that
+// far from every input): unit = -1.
+struct SmmPeak {
+  int unit = -1;
+  double activation = 0;
+};
+SmmPeak smm_peak(const std::vector<std::string>& row, int first_unit);
+
 // Reads the run folder; a missing file is BadInput naming it.
 RunData read_run(const std::filesystem::path& dir);
 

@@ -8,8 +8,12 @@ Input: the per-encounter lines that `smm_encounter_probe` appends to $SMM_ENC_IN
 Line: trial phase kind dir circ, 18 mean inputs over the circling, 18 last inputs, attempts,
 circling steps before the first grasp movement, 18 mean inputs over those steps (the map's input
 is 9 wide with model.smm_omega_average: IR 0..7 / smm_ir_scale, mean omega / smm_omega_scale).
-Inputs are mirrored to one contact side. Prints balanced leave-one-out accuracy, large vs small
-(chance 0.5), of a nearest-centroid, a linear discriminant (LDA) and a 7-nearest-neighbour read-out.
+Inputs are mirrored to one contact side. Prints the balanced leave-one-out accuracy, large vs
+small (chance 0.5), of a nearest-centroid, a linear discriminant (LDA) and a 7-nearest-neighbour
+read-out: for the pre-grasp mean input and for the whole-encounter mean input, per phase (before /
+learning / after; encounters with at least 5 such steps), and for the pre-grasp input by its length
+in steps (5-19, 20-34, 35-59; all phases). Groups with fewer than 20 encounters or fewer than 5 of
+a size are skipped.
 """
 import sys
 

@@ -6,13 +6,15 @@ Input: the per-encounter lines that `smm_encounter_probe` appends to $SMM_ENC_IN
   SMM_ENC_INPUTS=/tmp/in0.txt build/tests/smm/smm_encounter_probe experiments/graspable-pegs.toml 0 3
   docs/variants/s_pregrasp_separability.py /tmp/in*.txt
 Line: trial phase kind dir circ, 18 mean inputs over the circling, 18 last inputs, attempts,
-circling steps before the first grasp movement, 18 mean inputs over those steps (the map's input
+circling steps before the first grasp movement, 18 mean inputs over those steps, 18 mean inputs
+over the first 13 of them (SMM_ENC_FIRST; lines written before 15 Dec lack them) (the map's input
 is 9 wide with model.smm_omega_average: IR 0..7 / smm_ir_scale, mean omega / smm_omega_scale).
 Inputs are mirrored to one contact side. Prints the balanced leave-one-out accuracy, large vs
 small (chance 0.5), of a nearest-centroid, a linear discriminant (LDA) and a 7-nearest-neighbour
 read-out: for the pre-grasp mean input and for the whole-encounter mean input, per phase (before /
 learning / after; encounters with at least 5 such steps), and for the pre-grasp input by its length
-in steps (5-19, 20-34, 35-59; all phases). Groups with fewer than 20 encounters or fewer than 5 of
+in steps (5-19, 20-34, 35-59; all phases), and for the first 13 pre-grasp steps against all of them
+(encounters with at least 13). Groups with fewer than 20 encounters or fewer than 5 of
 a size are skipped.
 """
 import sys
@@ -20,7 +22,7 @@ import sys
 import numpy as np
 
 MIRROR = [5, 4, 3, 2, 1, 0, 7, 6]
-OFFSET = {"pre": 43, "whole": 5}
+OFFSET = {"pre": 43, "whole": 5, "first": 61}
 
 
 def features(t, block):
@@ -66,3 +68,7 @@ for block, steps in (("pre", 42), ("whole", 4)):
                [t for t in rows if t[1] == phase and int(t[steps]) >= 5], block)
 for lo, hi in ((5, 20), (20, 35), (35, 60)):
     report(f"pre-grasp input, {lo}..{hi - 1} steps", [t for t in rows if lo <= int(t[42]) < hi], "pre")
+for phase, name in (("0", "before"), ("1", "learning"), ("2", "after")):
+    sel = [t for t in rows if t[1] == phase and int(t[42]) >= 13 and len(t) >= 79]
+    report(f"first 13 pre-grasp steps, {name}", sel, "first")
+    report(f"all pre-grasp steps (same), {name}", sel, "pre")

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   int measured[8]{};
   std::string chain;
   double in_sum[18]{}, in_last[18]{};  // SMM input summed over the circling steps, and the last one
+  const long first_k = std::getenv("SMM_ENC_FIRST") ? std::atol(std::getenv("SMM_ENC_FIRST")) : 13;
+  double in_first[18]{};               // ... summed over the first first_k of those steps (SMM_ENC_FIRST, 13)
   double in_pre[18]{};                 // ... summed over the circling steps before the first grasp movement
   long circ_pre = 0;
   // SMM_ENC_INPUTS=FILE appends per encounter: trial phase kind direction circ mean-input(18) last-input(18)
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {
-    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0), std::fill(in_pre, in_pre + 18, 0.0);
+    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0), std::fill(in_pre, in_pre + 18, 0.0), std::fill(in_first, in_first + 18, 0.0);
     circ_pre = 0;
     current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
     head_turn = 0;
@@ -82,6 +84,8 @@ int main(int argc, char** argv) {
       // then: attempts, circling steps before the first grasp movement, mean input over them (18)
       std::fprintf(inputs, " %d %ld", attempts, circ_pre);
       for (double x : in_pre) std::fprintf(inputs, " %.3f", circ_pre > 0 ? x / static_cast<double>(circ_pre) : 0.0);
+      const long nf = std::min<long>(circ_pre, first_k);  // then: mean input over the first first_k of them (18)
+      for (double x : in_first) std::fprintf(inputs, " %.3f", nf > 0 ? x / static_cast<double>(nf) : 0.0);
       std::fprintf(inputs, "\n");
     }
     current = -1;
@@ -151,6 +155,8 @@ int main(int argc, char** argv) {
         if (attempts == 0) {
           head_turn += dheading, ++circ_pre;
           for (int d = 0; d < 18 && d < m.input().size(); ++d) in_pre[d] += m.input()[d];
+          if (circ_pre <= first_k)
+            for (int d = 0; d < 18 && d < m.input().size(); ++d) in_first[d] += m.input()[d];
         }
         ++circ, dir_sum += p.direction;
         for (int d = 0; d < 18 && d < m.input().size(); ++d) in_sum[d] += m.input()[d], in_last[d] = m.input()[d];

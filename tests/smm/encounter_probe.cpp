@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {
-    std::fill(in_sum, in_sum + 18, 0.0), std::fill(in_last, in_last + 18, 0.0), std::fill(in_pre, in_pre + 18, 0.0), std::fill(in_first, in_first + 18, 0.0);
+    for (double* v : {in_sum, in_last, in_pre, in_first}) std::fill(v, v + 18, 0.0);
     circ_pre = 0;
     current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
     head_turn = 0;

@@ -4,13 +4,7 @@
 # exists, and the OpenCV-drawn figures (Fig 6, [S] Fig 5) are SVG when asked for; [S] Fig 5 draws
 # every group of trial 0 that has encounters, before learning too.
 set -euo pipefail
-bin=$1
-here=$2
-m=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-cp -r "$here/fixture-$m" "$tmp/run"
+source "$(dirname "$0")/common.sh"
 out=$tmp/run/report
 check() {  # format, other format
   local left linked

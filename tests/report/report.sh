@@ -3,13 +3,7 @@
 # tests/report/expected-M.md byte for byte; checks every figure; then removes a CSV and expects
 # the exact message; with trial 0 failed the figures show trial 1. Regenerate the fixtures and expectations with: make golden
 set -euo pipefail
-bin=$1
-here=$2
-m=$3
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-cp -r "$here/fixture-$m" "$tmp/run"
+source "$(dirname "$0")/common.sh"
 "$bin" report "$tmp/run" --quiet
 diff "$here/expected-$m.md" "$tmp/run/report/report.md" || fail "report.md differs from expected-$m.md (make golden)"
 check_png() {  # file width height

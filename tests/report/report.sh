@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reports the committed fixture run folder tests/report/fixture-M and compares report.md with
 # tests/report/expected-M.md byte for byte; checks every figure; then removes a CSV and expects
-# the exact message; with trial 0 failed the figures show trial 1. Regenerate the fixtures and expectations with: make golden
+# the exact message; with trial 0 failed the figures show trial 1. Regenerate the fixtures and
+# expectations with: make golden
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 "$bin" report "$tmp/run" --quiet

@@ -50,13 +50,15 @@ int main(int argc, char** argv) {
   double in_first[18]{};               // ... summed over the first first_k of those steps (SMM_ENC_FIRST, 13)
   double in_pre[18]{};                 // ... summed over the circling steps before the first grasp movement
   long circ_pre = 0;
+  double ga_pre[2]{};                  // G and A summed over the circling steps before the first grasp movement
   // SMM_ENC_INPUTS=FILE appends per encounter: trial phase kind direction circ mean-input(18) last-input(18)
-  //   attempts circ-before-first-grasp mean-input-before-first-grasp(18)
+  //   attempts circ-before-first-grasp mean-input-before-first-grasp(18) mean-input-over-the-first-13-of-them(18)
+//   mean G and A (the two association read-outs) before the first grasp
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {
     for (double* v : {in_sum, in_last, in_pre, in_first}) std::fill(v, v + 18, 0.0);
-    circ_pre = 0;
+    circ_pre = 0, ga_pre[0] = ga_pre[1] = 0;
     current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
     head_turn = 0;
     chain.clear();
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
       for (double x : in_pre) std::fprintf(inputs, " %.3f", circ_pre > 0 ? x / static_cast<double>(circ_pre) : 0.0);
       const long nf = std::min<long>(circ_pre, first_k);  // then: mean input over the first first_k of them (18)
       for (double x : in_first) std::fprintf(inputs, " %.3f", nf > 0 ? x / static_cast<double>(nf) : 0.0);
+      for (double x : ga_pre) std::fprintf(inputs, " %.4f", circ_pre > 0 ? x / static_cast<double>(circ_pre) : 0.0);  // then G, A
       std::fprintf(inputs, "\n");
     }
     current = -1;
@@ -154,6 +157,7 @@ int main(int argc, char** argv) {
       if (p.circling) {
         if (attempts == 0) {
           head_turn += dheading, ++circ_pre;
+          ga_pre[0] += p.grasp_assoc, ga_pre[1] += p.avoid_assoc;
           for (int d = 0; d < 18 && d < m.input().size(); ++d) in_pre[d] += m.input()[d];
           if (circ_pre <= first_k)
             for (int d = 0; d < 18 && d < m.input().size(); ++d) in_first[d] += m.input()[d];

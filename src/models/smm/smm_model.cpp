@@ -216,6 +216,8 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   probe_.avoid_drive = avoid_drive_;
   probe_.fail_value = fail_value_;
   probe_.grasp_drive = logistic((q_ - p_.q_threshold) / p_.q_width);
+  probe_.grasp_assoc = grasp_assoc;
+  probe_.avoid_assoc = avoid_assoc;
   probe_.phase = static_cast<int>(phase_);
   return cmd;
 }

@@ -43,6 +43,8 @@ struct Probe {
   double avoid_drive = 0;             // L
   double fail_value = 0;              // value of a failed lift F(t) for the avoid association
   double grasp_drive = 0;             // g = logistic((Q - threshold)/width)
+  double grasp_assoc = 0;             // G: grasp association of the current map activity (times the contact)
+  double avoid_assoc = 0;             // A: avoid association of the current map activity (times the contact)
   int phase = 0;                      // GraspPhase
   const float* normalized = nullptr;  // (1 - beta) a, in [0, 1]
 };

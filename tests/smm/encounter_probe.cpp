@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
   double in_pre[18]{};                 // ... summed over the circling steps before the first grasp movement
   long circ_pre = 0;
   double ga_pre[2]{};                  // G and A summed over the circling steps before the first grasp movement
+  // SMM_ENC_MAP=FILE appends per encounter: trial phase kind attempts circ-before-first-grasp, the map's normalized
+  //   activity summed over those steps / their number (units), the circling trace when the first grasp starts (units);
+  //   and at the end lines "W" and "U": the grasp and avoid weights
+  FILE* map_out = std::getenv("SMM_ENC_MAP") ? std::fopen(std::getenv("SMM_ENC_MAP"), "a") : nullptr;
+  Eigen::VectorXf a_pre = Eigen::VectorXf::Zero(m.map().units()), trace_at_grasp = a_pre;
   // SMM_ENC_INPUTS=FILE appends per encounter: trial phase kind direction circ mean-input(18) last-input(18)
   //   attempts circ-before-first-grasp mean-input-before-first-grasp(18) mean-input-over-the-first-13-of-them(18)
 //   mean G and A (the two association read-outs) before the first grasp
@@ -59,6 +64,7 @@ int main(int argc, char** argv) {
   auto open = [&](int i) {
     for (double* v : {in_sum, in_last, in_pre, in_first}) std::fill(v, v + 18, 0.0);
     circ_pre = 0, ga_pre[0] = ga_pre[1] = 0;
+    a_pre.setZero(), trace_at_grasp.setZero();
     current = i, start = w.steps(), circ = 0, qmax = lmax = 0, attempts = lowered = 0, gripped = false, dir_sum = 0;
     head_turn = 0;
     chain.clear();
@@ -79,6 +85,12 @@ int main(int argc, char** argv) {
                 w.steps() - start, qmax, lmax, attempts, lowered, collected ? "collected" : gripped ? "gripped" : "left",
                 1000 * std::hypot(o.x - x0, o.y - y0), 1000 * wall, 1000 * other, dir_sum, head_turn, why, chain.c_str());
     ++stats[phase][kind][grasped ? 1 : 0];
+    if (map_out && circ_pre > 0) {
+      std::fprintf(map_out, "%d %d %s %d %ld", trial, phase, w.kinds()[kind].name.c_str(), attempts, circ_pre);
+      for (float x : a_pre) std::fprintf(map_out, " %.4g", x / static_cast<double>(circ_pre));
+      for (float x : trace_at_grasp) std::fprintf(map_out, " %.4g", x);
+      std::fprintf(map_out, "\n");
+    }
     if (inputs && circ > 0) {
       std::fprintf(inputs, "%d %d %s %d %ld", trial, phase, w.kinds()[kind].name.c_str(), dir_sum > 0 ? 1 : -1, circ);
       for (double x : in_sum) std::fprintf(inputs, " %.3f", x / static_cast<double>(circ));
@@ -158,6 +170,7 @@ int main(int argc, char** argv) {
         if (attempts == 0) {
           head_turn += dheading, ++circ_pre;
           ga_pre[0] += p.grasp_assoc, ga_pre[1] += p.avoid_assoc;
+          a_pre += m.map().normalized();
           for (int d = 0; d < 18 && d < m.input().size(); ++d) in_pre[d] += m.input()[d];
           if (circ_pre <= first_k)
             for (int d = 0; d < 18 && d < m.input().size(); ++d) in_first[d] += m.input()[d];
@@ -168,6 +181,7 @@ int main(int argc, char** argv) {
       qmax = std::max(qmax, p.q), lmax = std::max(lmax, p.avoid_drive);
       if (p.phase != last_phase) {
         if (p.phase == 1) {  // what is nearest when the grasp starts: this peg (c), another (o), a wall (w)
+          if (attempts == 0) trace_at_grasp = m.circling_trace();
           ++attempts;
           double gap = 9;
           int near = -1;
@@ -192,6 +206,13 @@ int main(int argc, char** argv) {
       lifted_steps = 0;
       w.take_held_object();
       if (current >= 0) close("lifted", true);
+    }
+  }
+  if (map_out) {
+    for (const auto* v : {&m.grasp_weights(), &m.avoid_weights()}) {
+      std::fprintf(map_out, "%s", v == &m.grasp_weights() ? "W" : "U");
+      for (float x : *v) std::fprintf(map_out, " %.4g", x);
+      std::fprintf(map_out, "\n");
     }
   }
   for (int ph = 0; ph < 3; ++ph)

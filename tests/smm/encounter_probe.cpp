@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   Eigen::VectorXf a_pre = Eigen::VectorXf::Zero(m.map().units()), trace_at_grasp = a_pre;
   // SMM_ENC_INPUTS=FILE appends per encounter: trial phase kind direction circ mean-input(18) last-input(18)
   //   attempts circ-before-first-grasp mean-input-before-first-grasp(18) mean-input-over-the-first-13-of-them(18)
-//   mean G and A (the two association read-outs) before the first grasp
+  //   mean G and A (the two association read-outs) before the first grasp
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {

@@ -576,6 +576,32 @@ TEST(GraspMovement, LearnedAssociationShortensTheCircling) {
   EXPECT_LT(after.first_grasp, before.first_grasp);
 }
 
+TEST(SmmModel, AssociationReadOutsAreActivityWeightedMeanWeightsTimesTheContact) {
+  SmmModel m(defaults(), 2);
+  m.set_learning(false);
+  const int n = m.map().units();
+  m.mutable_grasp_weights().setConstant(0.3f);  // a constant weight: any activity reads 0.3
+  for (int j = 0; j < n; ++j) m.mutable_avoid_weights()[j] = j < n / 2 ? 1.0f : 0.0f;
+  robot::Observation o{};
+  m.step(o);  // nothing seen yet: no contact, both read-outs 0
+  EXPECT_EQ(m.probe().grasp_assoc, 0.0);
+  EXPECT_EQ(m.probe().avoid_assoc, 0.0);
+  o.ir[0] = 300;  // left lateral sensor on: contact 1
+  m.step(o);
+  // put every unit near the input the map now sees, at different distances, so the activity is
+  // well above the read-out's floor and differs between units
+  for (int j = 0; j < n; ++j) {
+    m.mutable_map().mutable_weights().col(j) = m.input();
+    m.mutable_map().mutable_weights()(0, j) += 0.02f * static_cast<float>(j);
+  }
+  m.step(o);
+  const Eigen::VectorXf& a = m.map().normalized();
+  ASSERT_GT(a.sum(), 1e-3f);
+  EXPECT_NEAR(m.probe().grasp_assoc, 0.3, 1e-6);
+  EXPECT_NEAR(m.probe().avoid_assoc, a.head(n / 2).sum() / a.sum(), 1e-6);
+  EXPECT_GT(m.probe().avoid_assoc, 0.5);  // the first half of the units is nearer the input
+}
+
 TEST(GraspMovement, FrozenLearningChangesNoWeights) {
   SmmModel m(defaults(), 2);
   m.set_learning(false);

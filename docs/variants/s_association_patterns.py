@@ -18,10 +18,7 @@ import sys
 
 import numpy as np
 
-
-def auc(pos, neg):
-    pos, neg = np.array(pos)[:, None], np.array(neg)[None, :]
-    return float(np.mean((pos > neg) + 0.5 * (pos == neg)))
+from s_readouts import auc, loo
 
 
 def cos(a, b):
@@ -30,22 +27,6 @@ def cos(a, b):
 
 def effective(v):
     return float(v.sum() ** 2 / max(np.sum(v ** 2), 1e-30))
-
-
-def loo(X, y, kind):  # balanced leave-one-out accuracy (chance 0.5)
-    ok = []
-    for i in range(len(y)):
-        keep = np.arange(len(y)) != i
-        Xa, ya = X[keep], y[keep]
-        mu = [Xa[ya == c].mean(0) for c in (0, 1)]
-        if kind == "centroid":
-            guess = int(np.sum((X[i] - mu[1]) ** 2) < np.sum((X[i] - mu[0]) ** 2))
-        else:  # 7 nearest, votes weighted by inverse class frequency
-            near = ya[np.argsort(np.sum((Xa - X[i]) ** 2, 1))[:7]]
-            guess = int(np.sum(near == 1) / np.sum(ya == 1) > np.sum(near == 0) / np.sum(ya == 0))
-        ok.append(guess == y[i])
-    ok = np.array(ok)
-    return 0.5 * (ok[y == 0].mean() + ok[y == 1].mean())
 
 
 def enough(y):
@@ -69,7 +50,7 @@ for name in sys.argv[1:]:
         X = X / np.maximum(X.sum(1, keepdims=True), 1e-30)
         ga = X @ (W - U)
         print(f"  {label}: n {len(y)} (small {y.sum()}), map activity centroid {loo(X, y, 'centroid'):.2f} "
-              f"knn7 {loo(X, y, 'knn'):.2f}; (W - U) . a AUC small > large {auc(ga[y == 1], ga[y == 0]):.2f}")
+              f"knn7 {loo(X, y, 'knn7'):.2f}; (W - U) . a AUC small > large {auc(ga[y == 1], ga[y == 0]):.2f}")
         if phase != "1":
             continue
         T = np.array([[float(x) for x in r[5 + n:5 + 2 * n]] for r in e])
@@ -82,4 +63,4 @@ for name in sys.argv[1:]:
         print(f"    traces at grasps: small {yt.sum()}, large {len(yt) - yt.sum()}; cos(small, large) {cos(ms, ml):.2f}; "
               f"cos(W, small) {cos(W, ms):.2f}, cos(W, large) {cos(W, ml):.2f}; cos(U, small) {cos(U, ms):.2f}, "
               f"cos(U, large) {cos(U, ml):.2f}; effective units small {effective(ms):.0f}, large {effective(ml):.0f}; "
-              f"single traces centroid {loo(Tn, yt, 'centroid'):.2f} knn7 {loo(Tn, yt, 'knn'):.2f}")
+              f"single traces centroid {loo(Tn, yt, 'centroid'):.2f} knn7 {loo(Tn, yt, 'knn7'):.2f}")

@@ -23,6 +23,8 @@ import sys
 
 import numpy as np
 
+from s_readouts import auc, loo
+
 MIRROR = [5, 4, 3, 2, 1, 0, 7, 6]
 OFFSET = {"pre": 43, "whole": 5, "first": 61}
 
@@ -32,33 +34,12 @@ def features(t, block):
     return x if int(t[3]) > 0 else np.concatenate([x[MIRROR], [-x[8]]])
 
 
-def balanced(ok, y):
-    return 0.5 * (ok[y == 0].mean() + ok[y == 1].mean())
-
-
-def predict(X, y, i, kind):
-    keep = np.arange(len(y)) != i
-    Xa, ya = X[keep], y[keep]
-    mu = [Xa[ya == c].mean(0) for c in (0, 1)]
-    if kind == "centroid":
-        return int(np.sum((X[i] - mu[1]) ** 2) < np.sum((X[i] - mu[0]) ** 2))
-    if kind == "lda":  # pooled covariance, 1 % shrinkage
-        S = sum(np.cov(Xa[ya == c].T) * (np.sum(ya == c) - 1) for c in (0, 1)) / (len(ya) - 2)
-        S += 0.01 * np.trace(S) / len(S) * np.eye(len(S))
-        w = np.linalg.solve(S, mu[1] - mu[0])
-        return int(X[i] @ w > w @ (mu[0] + mu[1]) / 2)
-    d = np.sum((Xa - X[i]) ** 2, 1)  # 7 nearest, votes weighted by inverse class frequency
-    near = ya[np.argsort(d)[:7]]
-    return int(np.sum(near == 1) / np.sum(ya == 1) > np.sum(near == 0) / np.sum(ya == 0))
-
-
 def report(label, sel, block):
     y = np.array([int(t[2] == "small") for t in sel])
     if len(y) < 20 or min(y.sum(), len(y) - y.sum()) < 5:
         return
     X = np.array([features(t, block) for t in sel])
-    acc = {k: balanced(np.array([predict(X, y, i, k) == y[i] for i in range(len(y))]), y)
-           for k in ("centroid", "lda", "knn7")}
+    acc = {k: loo(X, y, k) for k in ("centroid", "lda", "knn7")}
     print(f"{label:34s} n {len(y):4d} (small {y.sum():3d})  " + "  ".join(f"{k} {v:.2f}" for k, v in acc.items()))
 
 
@@ -74,11 +55,6 @@ for phase, name in (("0", "before"), ("1", "learning"), ("2", "after")):
     sel = [t for t in rows if t[1] == phase and int(t[42]) >= 13 and len(t) >= 79]
     report(f"first 13 pre-grasp steps, {name}", sel, "first")
     report(f"all pre-grasp steps (same), {name}", sel, "pre")
-
-
-def auc(pos, neg):  # P(a pos value > a neg value), ties count half
-    pos, neg = np.array(pos)[:, None], np.array(neg)[None, :]
-    return float(np.mean((pos > neg) + 0.5 * (pos == neg)))
 
 
 # the learned read-out itself: mean G - A over the pre-grasp circling (lines written since 15 Dec, fifth session)

@@ -226,6 +226,46 @@ TEST(Reflexes, LearnedVisualInhibitionTurnsAwayFromAPlainSpot) {
   EXPECT_LT(learned.probe().va1_peak, 0);
 }
 
+TEST(Reflexes, TheSkinPullsTheEyeOntoTheObjectItReports) {
+  // a bright object on the left and a dimmer one on the right, both low in the image (near)
+  robot::Observation o = empty_scene();
+  object(o, 20, 80, 12, 12, false);
+  for (int y = 80; y < 92; ++y)
+    for (int x = W - 32; x < W - 20; ++x) o.camera[y * W + x] = 120;
+  ReentrantParams p = quiet();
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // no pull: the brighter spot
+  o.ir[4] = 800;                                            // the right diagonal sensor reports an object
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // still off by default
+  p.skin_eye_gain = 10;
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], W - 26, 8);  // the eye goes where the skin feels
+  o.ir[4] = 0, o.ir[1] = 800;                                   // the left diagonal: back to the left
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);
+}
+
+TEST(Reflexes, TheFocusGateLowersTheArmOnlyOnAFocusedNearObject) {
+  ReentrantParams p = quiet();
+  p.focus_memory = 0.97;
+  const double span = p.arm_down - p.arm_up;
+  auto lowering = [&](ReentrantModel& m, bool seen) {
+    // a plain object first far (at the horizon), then near (low in the image) and touching the front
+    robot::Observation o = empty_scene();
+    if (seen) object(o, 70, 52, 20, 8, false);
+    robot::Command c;
+    for (int t = 0; t < 15; ++t) c = m.step(o), o.eye = c.eye;
+    o = empty_scene();
+    if (seen) object(o, 60, 80, 40, 40, false);
+    o.ir[2] = o.ir[3] = 700;
+    for (int t = 0; t < 10; ++t) c = m.step(o), o.eye = c.eye, o.arm = c.arm;
+    return (c.arm - p.arm_up) / span;
+  };
+  ReentrantModel unseen(p, 1), naive(p, 1), learned(p, 1);
+  learned.visual_to_va2_inh().weights().setConstant(0.1f);  // as after learning about plain objects
+  EXPECT_LT(lowering(unseen, false), 0.05);  // touched but never focused: the arm stays up
+  EXPECT_GT(lowering(naive, true), 0.8);     // focused: explored
+  EXPECT_LT(lowering(learned, true), 0.05);  // focused but kept suppressed: left alone
+  EXPECT_GT(learned.probe().v1, 0.3);        // (the fovea codes it as plain)
+}
+
 TEST(Reflexes, EmptyGraspAtAWallEndsInBackingOff) {
   const ReentrantParams p = quiet();
   ReentrantModel m(p, 1);

@@ -36,6 +36,7 @@ void check(const ReentrantParams& p) {
     if (!problem.empty()) problems += spec.key + ": " + problem + "\n";
   }
   if (p.arm_down == p.arm_up) problems += "model.arm_down must differ from model.arm_up\n";
+  if (p.focus_ref <= p.focus_floor) problems += "model.focus_ref must be above model.focus_floor\n";
   if (!problems.empty()) throw std::invalid_argument(problems);
 }
 }  // namespace
@@ -247,6 +248,19 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   const int prev = attended_cell_, r = p_.focus_radius;
   for (int k = 0; k < kVA1; ++k) {
     float a = std::fabs(va1_(k));
+    // DEVIATION [H] 3.2 (model.skin_eye_gain, off by default): the front IR proximity pulls the eye
+    // onto near cells at the sensor's azimuth, so the fovea codes the object the skin reports, not
+    // another one in view (docs/model-reentrant.md, "Binding the eye to the touched object")
+    if (p_.skin_eye_gain > 0) {
+      const double d_row = vision::cell_centre(k)[1] - robot::kCameraHeight / 2.0;
+      const double near = std::clamp(d_row / p_.near_rows, 0.0, 1.0), w = p_.skin_eye_width * kDeg;
+      double prox = 0;
+      for (int s = 1; s <= 4; ++s) {  // the sensors inside the 90 degree lens
+        const double d = cell_azimuth(k) - kSkinSite[s];
+        prox = std::max(prox, obs.ir[s] / 1023.0 * std::exp(-d * d / (2 * w * w)));
+      }
+      a *= static_cast<float>(1 + p_.skin_eye_gain * prox * near);
+    }
     if (prev >= 0 && std::abs(k % vision::kPeripheryW - prev % vision::kPeripheryW) <= r &&
         std::abs(k / vision::kPeripheryW - prev / vision::kPeripheryW) <= r)
       a *= static_cast<float>(1 + p_.attention_persistence);
@@ -357,7 +371,16 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   // began lifting the moment anything was felt and an exploration gave learning only ~0.5 s)
   const double felt =
       std::clamp((haptic_feature_map_.activity().maxCoeff() - p_.felt_level) / (1.0 - p_.felt_level), 0.0, 1.0);
-  const double arm_drive = p_.arm_gain * (front + arm_group) * (1 - p_.lift_gain * holding * felt);
+  // [H] 1: "once it has visually focused an object the robot starts exploring it" (model.focus_memory,
+  // off by default): the front skin's lowering drive is gated by a trace of the attended VA1
+  // activity at a near spot (low in the image: 1 - far); a spot that learning keeps suppressed below
+  // focus_floor does not count, so the arm stays up and the loop breaks
+  double focus = 1;
+  if (p_.focus_memory > 0) {
+    const double seen = best >= 0 ? std::clamp((va1_(best) - p_.focus_floor) / (p_.focus_ref - p_.focus_floor), 0.0, 1.0) * (1 - far) : 0.0;
+    focus = focus_trace_ = std::max(seen, p_.focus_memory * focus_trace_);
+  }
+  const double arm_drive = p_.arm_gain * (front * focus + arm_group) * (1 - p_.lift_gain * holding * felt);
   level_code_.encode(clamp01(arm_drive), 1.0, arm_map_);
   const double arm_level = std::clamp(level_code_.decode(arm_map_, 0.0), 0.0, 1.0);
   cmd.arm = p_.arm_up + arm_level * (p_.arm_down - p_.arm_up);

@@ -156,6 +156,7 @@ class ReentrantModel {
   double last_grip_pos_ = 0;             // last gripper reading 0..1
   double last_arm_pos_ = 0;              // last arm reading, as a lowering (may be < 0)
   double barrier_trace_ = 0;             // decaying trace of the optical barrier
+  double focus_trace_ = 0;               // trace of the focus on a near object (model.focus_memory)
   double wander_ = 0;                    // OU rotation bias, rad/s
   double wander_decay_ = 0, wander_kick_ = 0;
   float fovea_gate_ = 0, texture_ = 0;

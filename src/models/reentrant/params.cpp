@@ -109,6 +109,16 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Arm motor map drive per unit of HA1 front + arm-group activity: full lowering at the same front contact where the wheels stop (1/1.1 ~ 0.9), so the arm comes down as the robot arrives.");
     t.real("model.lift_gain", &P::lift_gain, 1.0, Bounds::at_least(0), "1",
            "How strongly holding (barrier and closed gripper) cancels the lowering drive: the arm lifts the grasped object.");
+    t.real("model.focus_memory", &P::focus_memory, 0.0, Bounds::closed(0, 0.999), "1/step",
+           "0 = off. > 0: the front skin lowers the arm only as far as the eye has focused a near object ([H] 1: 'once it has visually focused an object the robot starts exploring it'); the retention per step of that focus trace (0.97: ~3 s).");
+    t.real("model.focus_floor", &P::focus_floor, 0.3, Bounds::at_least(0), "activity",
+           "With the focus gate: attended VA1 activity below which the spot does not count as focused; a learned VA2 suppression that holds VA1 below it stops the exploration.");
+    t.real("model.focus_ref", &P::focus_ref, 0.7, Bounds::above(0), "activity",
+           "With the focus gate: attended VA1 activity that counts as fully focused (focus = (VA1 - floor) / (ref - floor), clamped); unlearned spots of near objects measure 0.5-0.9.");
+    t.real("model.skin_eye_gain", &P::skin_eye_gain, 0.0, Bounds::at_least(0), "1",
+           "0 = off. > 0: a front IR sensor's proximity multiplies the saccade score of near image cells at its azimuth by 1 + gain x proximity, so the eye binds to the object the skin reports (not in [H]).");
+    t.real("model.skin_eye_width", &P::skin_eye_width, 25, Bounds::above(0), "deg",
+           "Gaussian azimuth width of the skin's pull on the eye: the front (+-10 deg) and diagonal (+-45 deg) sensors' sectors overlap.");
     t.real("model.felt_level", &P::felt_level, 0.5, Bounds::open(0, 1), "activity",
            "The lift of a held object starts once the haptic feature map's peak activity has passed this level and is complete at full activity (1): the object is explored (held, value on) until the map has responded to it, ~1.2 s at beta 0.85, so every exploration gives learning a comparable value-on time (measured ~10 value-on steps; with the former ramp from 0 the lift began at once and gave ~4).");
     t.real("model.grip_gain", &P::grip_gain, 1.0, Bounds::at_least(0), "1",

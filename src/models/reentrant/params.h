@@ -68,6 +68,11 @@ struct ReentrantParams {
   double arm_gain = 0;
   double lift_gain = 0;
   double felt_level = 0;     // haptic feature-map peak activity at which a held object is lifted, 1
+  double focus_memory = 0;   // retention per step of the visual-focus trace that gates the arm (0 = no gate)
+  double focus_floor = 0;    // attended VA1 activity below which a spot does not count as focused
+  double focus_ref = 0;      // attended VA1 activity that counts as fully focused
+  double skin_eye_gain = 0;  // pull of a front IR sensor's proximity on the saccade (0 = none)
+  double skin_eye_width = 0; // azimuth width of that pull, deg
   double grip_gain = 0;
   double grip_hold_level = 0;  // gripper fraction counted as holding
   // value map

@@ -19,8 +19,10 @@ robot::Observation scene(bool holding) {
   return o;
 }
 
-void step(benchmark::State& state, bool holding) {
-  reentrant::ReentrantModel m(reentrant::default_reentrant_params(), 1);
+void step(benchmark::State& state, bool holding, bool bound = false) {
+  reentrant::ReentrantParams p = reentrant::default_reentrant_params();
+  if (bound) p.skin_eye_gain = 10, p.focus_memory = 0.97;  // experiments/conductive-objects-focus.toml
+  reentrant::ReentrantModel m(p, 1);
   const robot::Observation o = scene(holding);
   for (auto _ : state) {
     auto c = m.step(o);
@@ -29,7 +31,9 @@ void step(benchmark::State& state, bool holding) {
 }
 void BM_StepSeeing(benchmark::State& s) { step(s, false); }
 void BM_StepHoldingAndLearning(benchmark::State& s) { step(s, true); }
+void BM_StepSeeingBound(benchmark::State& s) { step(s, false, true); }
 }  // namespace
 
 BENCHMARK(BM_StepSeeing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepHoldingAndLearning)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepSeeingBound)->Unit(benchmark::kMicrosecond);

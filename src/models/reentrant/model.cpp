@@ -136,6 +136,16 @@ ReentrantModel::ReentrantModel(const ReentrantParams& params, std::uint64_t seed
     for (int s = 0; s < robot::kIrCount; ++s)
       for (int q = 0; q < kGroup; ++q) wheel_from_ha1_(u, s * kGroup + q) = static_cast<float>(tuning(kSkinSite[s], u));
   }
+  // DEVIATION [H] 3.2 (model.skin_eye_gain, off by default): the front IR proximity pulls the eye
+  // onto near cells at the sensor's azimuth, so the fovea codes the object the skin reports, not
+  // another one in view (docs/model-reentrant.md, "Binding the eye to the touched object"); the
+  // pull of sensor s on cell k: Gaussian of the azimuth difference x near (low in the image)
+  for (int s = 0; s < 4; ++s)  // the sensors inside the 90 degree lens: 1-4
+    for (int k = 0; k < kVA1; ++k) {
+      const double d = cell_azimuth(k) - kSkinSite[s + 1], w = params.skin_eye_width * kDeg;
+      const double near = std::clamp((vision::cell_centre(k)[1] - robot::kCameraHeight / 2.0) / params.near_rows, 0.0, 1.0);
+      skin_eye_[s][k] = static_cast<float>(std::exp(-d * d / (2 * w * w)) * near);
+    }
   wheel_norm_ = 0;
   for (int u = 0; u < kMotor; ++u) wheel_norm_ += tuning(0.0, u) * wheel_cos_[u];
   // wander: Ornstein-Uhlenbeck, exact discretisation
@@ -248,18 +258,10 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   const int prev = attended_cell_, r = p_.focus_radius;
   for (int k = 0; k < kVA1; ++k) {
     float a = std::fabs(va1_(k));
-    // DEVIATION [H] 3.2 (model.skin_eye_gain, off by default): the front IR proximity pulls the eye
-    // onto near cells at the sensor's azimuth, so the fovea codes the object the skin reports, not
-    // another one in view (docs/model-reentrant.md, "Binding the eye to the touched object")
-    if (p_.skin_eye_gain > 0) {
-      const double d_row = vision::cell_centre(k)[1] - robot::kCameraHeight / 2.0;
-      const double near = std::clamp(d_row / p_.near_rows, 0.0, 1.0), w = p_.skin_eye_width * kDeg;
-      double prox = 0;
-      for (int s = 1; s <= 4; ++s) {  // the sensors inside the 90 degree lens
-        const double d = cell_azimuth(k) - kSkinSite[s];
-        prox = std::max(prox, obs.ir[s] / 1023.0 * std::exp(-d * d / (2 * w * w)));
-      }
-      a *= static_cast<float>(1 + p_.skin_eye_gain * prox * near);
+    if (p_.skin_eye_gain > 0) {  // the skin's pull on the eye (DEVIATION, see the constructor)
+      double pull = 0;
+      for (int s = 0; s < 4; ++s) pull = std::max(pull, obs.ir[s + 1] / 1023.0 * skin_eye_[s][k]);
+      a *= static_cast<float>(1 + p_.skin_eye_gain * pull);
     }
     if (prev >= 0 && std::abs(k % vision::kPeripheryW - prev % vision::kPeripheryW) <= r &&
         std::abs(k / vision::kPeripheryW - prev / vision::kPeripheryW) <= r)

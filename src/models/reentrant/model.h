@@ -143,6 +143,7 @@ class ReentrantModel {
   Eigen::VectorXf wheel_visual_, wheel_haptic_, wheel_map_;  // (10)
   Eigen::VectorXf arm_map_, gripper_map_;                    // (10)
   std::array<double, kMotor> wheel_sin_{}, wheel_cos_{};     // preferred headings
+  std::array<std::array<float, kVA1>, 4> skin_eye_{};        // pull of IR sensors 1-4 on each VA1 cell
   double wheel_norm_ = 1;
 
   // value map

@@ -25,6 +25,13 @@ ReentrantParams quiet() {  // defaults without the random wander / unit noise
   return p;
 }
 
+// the haptic loop alone: the skin lowers the arm without the focus gate (which has its own test)
+ReentrantParams haptic_only() {
+  ReentrantParams p = quiet();
+  p.focus_memory = 0;
+  return p;
+}
+
 robot::Observation empty_scene() {
   robot::Observation o;
   o.camera.fill(55);  // dark floor
@@ -158,7 +165,7 @@ TEST(Reflexes, SideContactTurnsTowardIt) {
 }
 
 TEST(Reflexes, FrontContactLowersTheArmThenTheGripperClosesOnTheObject) {
-  const ReentrantParams p = quiet();
+  const ReentrantParams p = haptic_only();
   ReentrantModel m(p, 1);
   robot::Observation o = empty_scene();
   o.ir[2] = o.ir[3] = 700;
@@ -233,11 +240,12 @@ TEST(Reflexes, TheSkinPullsTheEyeOntoTheObjectItReports) {
   for (int y = 80; y < 92; ++y)
     for (int x = W - 32; x < W - 20; ++x) o.camera[y * W + x] = 120;
   ReentrantParams p = quiet();
-  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // no pull: the brighter spot
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // nothing felt: the brighter spot
   o.ir[4] = 800;                                            // the right diagonal sensor reports an object
-  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // still off by default
-  p.skin_eye_gain = 10;
   EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], W - 26, 8);  // the eye goes where the skin feels
+  p.skin_eye_gain = 0;
+  EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);  // (without the pull: the brighter spot)
+  p.skin_eye_gain = 10;
   o.ir[4] = 0, o.ir[1] = 800;                                   // the left diagonal: back to the left
   EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);
 }
@@ -284,7 +292,7 @@ TEST(Reflexes, EmptyGraspAtAWallEndsInBackingOff) {
 }
 
 TEST(Reflexes, EmptyGraspNeedsAGraspThatFoundNothing) {
-  const ReentrantParams p = quiet();
+  const ReentrantParams p = haptic_only();
   // a normal grasp: the arm comes down over the object, the barrier sees it, the fingers stop on
   // it; then the object is taken out of the closed gripper (as the harness does): no empty grasp
   ReentrantModel m(p, 1);

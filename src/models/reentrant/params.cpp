@@ -11,10 +11,10 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "[H] Eq. 2 attack. alpha = 1 - beta so the fixed point alpha I/(1-beta) equals the input I (activities stay in 0..1).");
     t.real("model.beta", &P::beta, 0.85, Bounds::open(0, 1), "1",
            "[H] Eq. 2 decay; time constant -step/ln(beta) = 0.62 s: smooths sensor noise, bridges the ~1 s between foveating an object and feeling it.");
-    t.real("model.eta", &P::eta, 0.03, Bounds::at_least(0), "1/step",
-           "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift; with value 0.5 and area activity ~0.9 the logistic growth of the feature->attention weights from w0 crosses the loop-breaking level (mean weight ~0.033) after ~50 value-on steps, i.e. about 6 plain explorations (design estimate; in the closed loop the shift is slower, see docs/model-reentrant.md). 0 disables learning.");
-    t.real("model.epsilon", &P::epsilon, 0.6, Bounds::at_least(0), "1/step",
-           "[H] Eq. 3 decay; eta/epsilon = 0.05 puts the weight fixed point eta a_j/epsilon where ~10 active units of an area drive a target unit to ~0.5.");
+    t.real("model.eta", &P::eta, 0.02, Bounds::at_least(0), "1/step",
+           "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift. Measured with the focus gate (docs/model-reentrant.md, 'Binding the eye to the touched object'): 0.03 makes the robot ignore plain objects from about the 5th on (first 5 explored 88 %), 0.02 from about the 7th, as in [H]. 0 disables learning.");
+    t.real("model.epsilon", &P::epsilon, 0.2, Bounds::at_least(0), "1/step",
+           "[H] Eq. 3 decay; sets the weight fixed point eta a_j / epsilon = 0.1 a_j. At 0.05 (epsilon 0.4) learning stopped early and the Fig 10/11 weights stayed weak; at 0.2 (epsilon 0.1), or at 0.1 with the weaker lateral inhibition 0.02, the two feature maps excite each other into a runaway with both categories active (measured, docs/model-reentrant.md).");
     t.boolean("model.reentry", &P::reentry, true,
               "Reentrant connections between the visual and haptic feature maps (the classification couple); false: the maps are uncoupled.");
     t.boolean("model.value_gating", &P::value_gating, true,
@@ -39,8 +39,8 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Local excitatory weight; 6 neighbours x 0.04 keeps the loop gain well below 1.");
     t.integer("model.lateral_inh_radius", &P::lateral_inh_radius, 99, Bounds::at_least(0), "units",
               "Lateral inhibition reaches units up to this distance ([H] 3.2); 99 = the whole map, so only the sensory-driven centre of activity survives and Eq. 3 cannot recruit far units (its fixed point eta a_j/epsilon does not depend on a_i).");
-    t.real("model.lateral_inh", &P::lateral_inh, 0.02, Bounds::at_least(0), "1",
-           "Lateral inhibitory weight (magnitude).");
+    t.real("model.lateral_inh", &P::lateral_inh, 0.05, Bounds::at_least(0), "1",
+           "Lateral inhibitory weight (magnitude), global (DEVIATION 3): keeps the reentry at the epsilon fixed point selective, one category at a time; measured 0.03 runs away, 0.04-0.05 the same claims, 0.1 ignores later.");
     t.real("model.object_level", &P::object_level, 0.3, Bounds::open(0, 1), "brightness",
            "Fovea pixels whose 3x3 neighbourhood is brighter than this (77 raw) are object surface; the texture is the Sobel edge energy over them only, so a plain peg's outline against the floor is not texture. World: floor 55, walls <= 90, dark stripes >= 100, white 235.");
     t.real("model.fovea_min_pixels", &P::fovea_min_pixels, 40, Bounds::above(0), "px",
@@ -109,13 +109,13 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Arm motor map drive per unit of HA1 front + arm-group activity: full lowering at the same front contact where the wheels stop (1/1.1 ~ 0.9), so the arm comes down as the robot arrives.");
     t.real("model.lift_gain", &P::lift_gain, 1.0, Bounds::at_least(0), "1",
            "How strongly holding (barrier and closed gripper) cancels the lowering drive: the arm lifts the grasped object.");
-    t.real("model.focus_memory", &P::focus_memory, 0.0, Bounds::closed(0, 0.999), "1/step",
-           "0 = off. > 0: the front skin lowers the arm only as far as the eye has focused a near object ([H] 1: 'once it has visually focused an object the robot starts exploring it'); the retention per step of that focus trace (0.97: ~3 s).");
+    t.real("model.focus_memory", &P::focus_memory, 0.97, Bounds::closed(0, 0.999), "1/step",
+           "0 = off (the skin alone lowers the arm). > 0: the front skin lowers the arm only as far as the eye has focused a near object ([H] 1: 'once it has visually focused an object the robot starts exploring it'); the retention per step of that focus trace (0.97: ~3 s).");
     t.real("model.focus_floor", &P::focus_floor, 0.3, Bounds::at_least(0), "activity",
            "With the focus gate: attended VA1 activity below which the spot does not count as focused; a learned VA2 suppression that holds VA1 below it stops the exploration.");
     t.real("model.focus_ref", &P::focus_ref, 0.7, Bounds::above(0), "activity",
            "With the focus gate: attended VA1 activity that counts as fully focused (focus = (VA1 - floor) / (ref - floor), clamped); unlearned spots of near objects measure 0.5-0.9.");
-    t.real("model.skin_eye_gain", &P::skin_eye_gain, 0.0, Bounds::at_least(0), "1",
+    t.real("model.skin_eye_gain", &P::skin_eye_gain, 10, Bounds::at_least(0), "1",
            "0 = off. > 0: a front IR sensor's proximity multiplies the saccade score of near image cells at its azimuth by 1 + gain x proximity, so the eye binds to the object the skin reports (not in [H]).");
     t.real("model.skin_eye_width", &P::skin_eye_width, 25, Bounds::above(0), "deg",
            "Gaussian azimuth width of the skin's pull on the eye: the front (+-10 deg) and diagonal (+-45 deg) sensors' sectors overlap.");

@@ -19,9 +19,9 @@ robot::Observation scene(bool holding) {
   return o;
 }
 
-void step(benchmark::State& state, bool holding, bool bound = false) {
+void step(benchmark::State& state, bool holding, bool bound = true) {
   reentrant::ReentrantParams p = reentrant::default_reentrant_params();
-  if (bound) p.skin_eye_gain = 10, p.focus_memory = 0.97;  // experiments/conductive-objects-focus.toml
+  if (!bound) p.skin_eye_gain = 0, p.focus_memory = 0;  // without the skin's pull on the eye and the focus gate
   reentrant::ReentrantModel m(p, 1);
   const robot::Observation o = scene(holding);
   for (auto _ : state) {
@@ -31,9 +31,9 @@ void step(benchmark::State& state, bool holding, bool bound = false) {
 }
 void BM_StepSeeing(benchmark::State& s) { step(s, false); }
 void BM_StepHoldingAndLearning(benchmark::State& s) { step(s, true); }
-void BM_StepSeeingBound(benchmark::State& s) { step(s, false, true); }
+void BM_StepSeeingUnbound(benchmark::State& s) { step(s, false, false); }
 }  // namespace
 
 BENCHMARK(BM_StepSeeing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepHoldingAndLearning)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepSeeingBound)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepSeeingUnbound)->Unit(benchmark::kMicrosecond);

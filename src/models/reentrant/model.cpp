@@ -136,7 +136,7 @@ ReentrantModel::ReentrantModel(const ReentrantParams& params, std::uint64_t seed
     for (int s = 0; s < robot::kIrCount; ++s)
       for (int q = 0; q < kGroup; ++q) wheel_from_ha1_(u, s * kGroup + q) = static_cast<float>(tuning(kSkinSite[s], u));
   }
-  // DEVIATION [H] 3.2 (model.skin_eye_gain, off by default): the front IR proximity pulls the eye
+  // DEVIATION [H] 3.2 (model.skin_eye_gain; DEVIATION 10 in docs): the front IR proximity pulls the eye
   // onto near cells at the sensor's azimuth, so the fovea codes the object the skin reports, not
   // another one in view (docs/model-reentrant.md, "Binding the eye to the touched object"); the
   // pull of sensor s on cell k: Gaussian of the azimuth difference x near (low in the image)
@@ -374,7 +374,7 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   const double felt =
       std::clamp((haptic_feature_map_.activity().maxCoeff() - p_.felt_level) / (1.0 - p_.felt_level), 0.0, 1.0);
   // [H] 1: "once it has visually focused an object the robot starts exploring it" (model.focus_memory,
-  // off by default): the front skin's lowering drive is gated by a trace of the attended VA1
+  // 0 = off): the front skin's lowering drive is gated by a trace of the attended VA1
   // activity at a near spot (low in the image: 1 - far); a spot that learning keeps suppressed below
   // focus_floor does not count, so the arm stays up and the loop breaks
   double focus = 1;

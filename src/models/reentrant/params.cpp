@@ -14,7 +14,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.real("model.eta", &P::eta, 0.02, Bounds::at_least(0), "1/step",
            "[H] Eq. 3 learning rate; an exploration holds the object for ~8 value-on steps before the lift. Measured with the focus gate (docs/model-reentrant.md, 'Binding the eye to the touched object'): 0.03 makes the robot ignore plain objects from about the 5th on (first 5 explored 88 %), 0.02 from about the 7th, as in [H]. 0 disables learning.");
     t.real("model.epsilon", &P::epsilon, 0.2, Bounds::at_least(0), "1/step",
-           "[H] Eq. 3 decay; sets the weight fixed point eta a_j / epsilon = 0.1 a_j. At 0.05 (epsilon 0.4) learning stopped early and the Fig 10/11 weights stayed weak; at 0.2 (epsilon 0.1), or at 0.1 with the weaker lateral inhibition 0.02, the two feature maps excite each other into a runaway with both categories active (measured, docs/model-reentrant.md).");
+           "[H] Eq. 3 decay; sets the weight fixed point eta a_j / epsilon = 0.1 a_j. Measured (docs/model-reentrant.md): with fixed point 0.05 (epsilon 0.4) learning stopped early and the Fig 10/11 weights stayed weak; with fixed point 0.2 (epsilon 0.1), or 0.1 with the weaker lateral inhibition 0.02, the two feature maps excite each other into a runaway with both categories active.");
     t.boolean("model.reentry", &P::reentry, true,
               "Reentrant connections between the visual and haptic feature maps (the classification couple); false: the maps are uncoupled.");
     t.boolean("model.value_gating", &P::value_gating, true,
@@ -40,7 +40,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.integer("model.lateral_inh_radius", &P::lateral_inh_radius, 99, Bounds::at_least(0), "units",
               "Lateral inhibition reaches units up to this distance ([H] 3.2); 99 = the whole map, so only the sensory-driven centre of activity survives and Eq. 3 cannot recruit far units (its fixed point eta a_j/epsilon does not depend on a_i).");
     t.real("model.lateral_inh", &P::lateral_inh, 0.05, Bounds::at_least(0), "1",
-           "Lateral inhibitory weight (magnitude), global (DEVIATION 3): keeps the reentry at the epsilon fixed point selective, one category at a time; measured 0.03 runs away, 0.04-0.05 the same claims, 0.1 ignores later.");
+           "Lateral inhibitory weight (magnitude), global (DEVIATION 3): keeps the reentry at the epsilon fixed point selective, one category at a time; measured 0.03 runs away, 0.04 about the same claims as 0.05, 0.1 ignores later.");
     t.real("model.object_level", &P::object_level, 0.3, Bounds::open(0, 1), "brightness",
            "Fovea pixels whose 3x3 neighbourhood is brighter than this (77 raw) are object surface; the texture is the Sobel edge energy over them only, so a plain peg's outline against the floor is not texture. World: floor 55, walls <= 90, dark stripes >= 100, white 235.");
     t.real("model.fovea_min_pixels", &P::fovea_min_pixels, 40, Bounds::above(0), "px",

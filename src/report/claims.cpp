@@ -133,7 +133,7 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
   const auto sm = stat(matched), sx = stat(crossed), sb = stat(below_peak);
   out.push_back({"Fig 10", "final matched reentrant weights (V1H1, V9H9, H1V1, H9V9) >= 2x the crossed ones",
                  "matched rise faster and higher", fmt::format("{:.4f} vs {:.4f}, n={}", sm.mean, sx.mean, sm.n),
-                 sm.n > 0 && sm.mean >= 2 * sx.mean});
+                 sm.n > 0 && sm.mean > 0 && sm.mean >= 2 * sx.mean});  // (all zero, e.g. reentry off: no)
   add("Fig 10", "crossed weights end below their peak (% of trials)", "they decay (epsilon term)", sb,
       sb.n > 0 && sb.mean >= 99.9, 0);
   for (const char* c : fb) {

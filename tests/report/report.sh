@@ -18,6 +18,12 @@ if [ "$m" = h ]; then
   for f in fig7 fig8 fig9 fig10 fig11; do
     grep -q "<svg" "$tmp/run/report/$f.svg" || fail "$f.svg is not an SVG"
   done
+  # no reentrant weights at all (model.reentry = false) is not "matched >= 2x crossed"
+  cp -r "$here/fixture-h" "$tmp/no-reentry"
+  awk -F, -v OFS=, 'NR > 1 { for (i = 4; i <= 11; ++i) $i = 0 } 1' "$here/fixture-h/weights.csv" > "$tmp/no-reentry/weights.csv"
+  "$bin" report "$tmp/no-reentry" --quiet
+  grep -q "^| Fig 10 | final matched reentrant weights .* | 0.0000 vs 0.0000, n=2 | \*\*no\*\* |$" "$tmp/no-reentry/report/report.md" ||
+    fail "all-zero reentrant weights pass the matched >= 2x crossed claim"
   missing=sync.csv
 else
   file "$tmp/run/report/fig5.png" | grep -q "PNG image data" || fail "fig5.png is not a PNG"

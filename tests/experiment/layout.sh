@@ -4,12 +4,12 @@
 # then stood.
 source "$(dirname "$0")/../support/script.sh"
 repo=$arg2
-"$bin" run "$repo/experiments/default.toml" --trials 1 --quiet --set experiment.max_steps=3000 \
+"$bin" run "$repo/experiments/default.toml" --trials 1 --quiet --set experiment.max_steps=6000 \
   --set experiment.stop_encounters=1000 --out "$tmp/run" > /dev/null || true
 # the step of the encounter after which each kind has 10
 ten=$(awk -F, 'NR > 1 { n[$7]++; if (!done && n["plain"] >= 10 && n["conductive"] >= 10) { print $5; done = 1 } }' \
   "$tmp/run/encounters.csv")
-[ -n "$ten" ] || fail "the trial did not meet 10 of each kind in 3000 steps"
+[ -n "$ten" ] || fail "the trial did not meet 10 of each kind in 6000 steps"
 steps=$(awk -F, 'NR > 1 { print $2 }' "$tmp/run/objects.csv" | sort -n | uniq -c | awk '{ print $2 ":" $1 }' | paste -sd' ')
 [ "$steps" = "0:40 $ten:40" ] || fail "layouts at steps (step:objects) '$steps', expected '0:40 $ten:40'"
 # and it is the layout of that moment: collected objects were put back elsewhere

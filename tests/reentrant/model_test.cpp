@@ -359,3 +359,50 @@ TEST(Learning, OnlyWithValueAndSwitchable) {
   for (int t = 0; t < 200; ++t) e.step(oh);
   EXPECT_LE(e.probe().H1_HA2inh, w0);
 }
+
+// a half-textured patch: stripes of 195 on 235 (fovea texture about 0.5, the code's middle areas)
+void half_textured(robot::Observation& o, int x0, int y0) {
+  for (int y = y0; y < y0 + 20; ++y)
+    for (int x = x0; x < x0 + 20; ++x) o.camera[y * W + x] = (((x - x0) / 3 + (y - y0) / 4) % 2) ? 195 : 235;
+}
+
+TEST(Learning, AHalfTexturedViewLeavesThePlainSuppressionAlone) {
+  // holding a conductive object while the fovea sees it only half textured (as a lifted striped
+  // peg, partly out of view): with every area projecting (attention_areas 5) the middle areas
+  // drive VA2's inhibitory population while V1 is silent, and Eq. 3's decay erodes the learned
+  // V1 -> VA2inh weights; with areas 1-3 / 8-10 only (the default) they stay
+  auto after_hold = [](int areas) {
+    ReentrantParams p = quiet();
+    p.attention_areas = areas;
+    ReentrantModel m(p, 1);
+    m.visual_to_va2_inh().weights().setConstant(0.05f);  // as after learning about plain objects
+    robot::Observation o = empty_scene();
+    half_textured(o, 70, 60);
+    o.barrier = 255, o.gripper = 200, o.arm = 255, o.conductivity = 255;
+    for (int t = 0; t < 30; ++t) follow(o, m.step(o)), o.arm = 255, o.gripper = 200;
+    EXPECT_NEAR(m.probe().texture, 0.5, 0.15);
+    EXPECT_GT(m.probe().value, 0.9);
+    return m.probe().V1_VA2inh;
+  };
+  EXPECT_LT(after_hold(5), 0.01);    // (measured 0.002)
+  EXPECT_GT(after_hold(3), 0.0499);  // (measured 0.05000)
+}
+
+TEST(Reflexes, WhileTheArmExploresTheEyeStaysOnTheAttendedObject) {
+  auto eye_after = [](bool eye_hold, int arm) {
+    ReentrantParams p = quiet();
+    p.eye_hold = eye_hold;
+    ReentrantModel m(p, 1);
+    robot::Observation o = empty_scene();
+    object(o, 20, 80, 12, 12, false);  // attended on the left
+    o.arm = arm, o.barrier = 255, o.gripper = 200;
+    for (int t = 0; t < 5; ++t) o.eye = m.step(o).eye;
+    o = empty_scene();  // it leaves the view; another object appears on the right
+    object(o, W - 32, 80, 12, 12, false);
+    o.arm = arm, o.barrier = 255, o.gripper = 200;
+    return m.step(o).eye[0];
+  };
+  EXPECT_NEAR(eye_after(true, 255), 26, 8);      // arm down: no saccade
+  EXPECT_NEAR(eye_after(false, 255), W - 26, 8);  // (without the hold: onto the new object)
+  EXPECT_NEAR(eye_after(true, 130), W - 26, 8);   // arm up: the eye moves on
+}

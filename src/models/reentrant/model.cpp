@@ -43,6 +43,7 @@ void check(const ReentrantParams& p) {
 
 ReentrantModel::ReentrantModel(const ReentrantParams& params, std::uint64_t seed)
     : p_((check(params), params)),
+      attn_units_(params.attention_areas * kArea),
       rng_(seed),
       // value 0 -> unit 4.5 (centre of area 1), value 1 -> unit 84.5 (centre of area 9)
       feature_code_{kFeature, -4.5 / 80.0, 95.5 / 80.0, params.feature_sigma},
@@ -65,10 +66,10 @@ ReentrantModel::ReentrantModel(const ReentrantParams& params, std::uint64_t seed
       noise_(Eigen::VectorXf::Zero(kFeature)),
       h_from_v_(kFeature, kFeature, params.reentry ? static_cast<float>(params.w0_reentry) : 0.0f),
       v_from_h_(kFeature, kFeature, params.reentry ? static_cast<float>(params.w0_reentry) : 0.0f),
-      v_to_va2_inh_(kVA2Half, kFeature / 2, static_cast<float>(params.w0_attention)),
-      v_to_va2_exc_(kVA2Half, kFeature / 2, static_cast<float>(params.w0_attention)),
-      h_to_ha2_inh_(kHA2Half, kFeature / 2, static_cast<float>(params.w0_attention)),
-      h_to_ha2_exc_(kHA2Half, kFeature / 2, static_cast<float>(params.w0_attention)),
+      v_to_va2_inh_(kVA2Half, attn_units_, static_cast<float>(params.w0_attention)),
+      v_to_va2_exc_(kVA2Half, attn_units_, static_cast<float>(params.w0_attention)),
+      h_to_ha2_inh_(kHA2Half, attn_units_, static_cast<float>(params.w0_attention)),
+      h_to_ha2_exc_(kHA2Half, attn_units_, static_cast<float>(params.w0_attention)),
       va2_(Eigen::VectorXf::Zero(2 * kVA2Half)),
       ha2_(Eigen::VectorXf::Zero(2 * kHA2Half)),
       va1_from_va2_(kVA1, 2 * kVA2Half),
@@ -222,12 +223,14 @@ void ReentrantModel::update_feature_maps() {
 void ReentrantModel::update_attention() {
   const Eigen::VectorXf& av = visual_feature_map_.activity();
   const Eigen::VectorXf& ah = haptic_feature_map_.activity();
-  // VA2 / HA2: weighted sums of feature-map activity; topography prewired (areas 1-5 onto the
-  // inhibitory population, areas 6-10 onto the excitatory one), strengths learned
-  v_to_va2_inh_.propagate(av.head(kFeature / 2), va2_.head(kVA2Half));  // [H] Eq. 1
-  v_to_va2_exc_.propagate(av.tail(kFeature / 2), va2_.tail(kVA2Half));  // [H] Eq. 1
-  h_to_ha2_inh_.propagate(ah.head(kFeature / 2), ha2_.head(kHA2Half));  // [H] Eq. 1
-  h_to_ha2_exc_.propagate(ah.tail(kFeature / 2), ha2_.tail(kHA2Half));  // [H] Eq. 1
+  // VA2 / HA2: weighted sums of feature-map activity; topography prewired (areas 1..n onto the
+  // inhibitory population, 11-n..10 onto the excitatory one, n = model.attention_areas; the middle
+  // areas, half-textured views such as a lifted striped peg partly out of view, project nowhere),
+  // strengths learned
+  v_to_va2_inh_.propagate(av.head(attn_units_), va2_.head(kVA2Half));  // [H] Eq. 1
+  v_to_va2_exc_.propagate(av.tail(attn_units_), va2_.tail(kVA2Half));  // [H] Eq. 1
+  h_to_ha2_inh_.propagate(ah.head(attn_units_), ha2_.head(kHA2Half));  // [H] Eq. 1
+  h_to_ha2_exc_.propagate(ah.tail(attn_units_), ha2_.tail(kHA2Half));  // [H] Eq. 1
   // VA1 / HA1: sensory drive (Eq. 1 sensory term) times (tonic gain + VA2/HA2 term)
   // DEVIATION [H] Eq. 1: the VA2 -> VA1 and HA2 -> HA1 terms act multiplicatively on the
   // sensory drive. VA2/HA2 carry no location, so an additive term would shift every VA1 unit
@@ -256,7 +259,13 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   int best = -1;
   float best_abs = static_cast<float>(p_.eye_threshold);
   const int prev = attended_cell_, r = p_.focus_radius;
-  for (int k = 0; k < kVA1; ++k) {
+  // DEVIATION [H] 3.2 (model.eye_hold; DEVIATION 11 in docs): while the arm is down exploring (HA1
+  // arm group past 0.5) the eye makes no saccade and stays on the attended object, as the body holds
+  // still; otherwise a learned suppression of the held object sends it to another one, and learning
+  // pairs the touch with what that one looks like (crossed reentrant weights)
+  const double arm_group = ha1_.segment(kArmGroup * kGroup, kGroup).sum();
+  const bool eye_held = p_.eye_hold && prev >= 0 && arm_group > 0.5;
+  for (int k = 0; k < kVA1 && !eye_held; ++k) {
     float a = std::fabs(va1_(k));
     if (p_.skin_eye_gain > 0) {  // the skin's pull on the eye (DEVIATION, see the constructor)
       double pull = 0;
@@ -268,6 +277,7 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
       a *= static_cast<float>(1 + p_.attention_persistence);
     if (a > best_abs) best_abs = a, best = k;
   }
+  if (eye_held) best = prev;
   attended_cell_ = best;
   va1_focus_.setZero();
   if (best >= 0) {
@@ -295,7 +305,6 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   double front = 0;
   for (int s = 0; s < robot::kIrCount; ++s) front += front_weight(kSkinSite[s]) * ha1_.segment(s * kGroup, kGroup).sum();
   const double grip_group = ha1_.segment(kGripperGroup * kGroup, kGroup).sum();
-  const double arm_group = ha1_.segment(kArmGroup * kGroup, kGroup).sum();
   const double barrier = obs.barrier / 255.0;
   // holding: barrier on and the gripper closed to the hold level (ramp over the last 0.1)
   const double holding = barrier * std::clamp((obs.gripper / 255.0 - p_.grip_hold_level) / 0.1 + 1.0, 0.0, 1.0);
@@ -419,10 +428,10 @@ void ReentrantModel::learn() {
     h_from_v_.learn(v, eta, eps, ah, av);  // [H] Eq. 3, post H, pre V
     v_from_h_.learn(v, eta, eps, av, ah);  // [H] Eq. 3, post V, pre H
   }
-  v_to_va2_inh_.learn(v, eta, eps, va2_.head(kVA2Half), av.head(kFeature / 2));  // [H] Eq. 3
-  v_to_va2_exc_.learn(v, eta, eps, va2_.tail(kVA2Half), av.tail(kFeature / 2));  // [H] Eq. 3
-  h_to_ha2_inh_.learn(v, eta, eps, ha2_.head(kHA2Half), ah.head(kFeature / 2));  // [H] Eq. 3
-  h_to_ha2_exc_.learn(v, eta, eps, ha2_.tail(kHA2Half), ah.tail(kFeature / 2));  // [H] Eq. 3
+  v_to_va2_inh_.learn(v, eta, eps, va2_.head(kVA2Half), av.head(attn_units_));  // [H] Eq. 3
+  v_to_va2_exc_.learn(v, eta, eps, va2_.tail(kVA2Half), av.tail(attn_units_));  // [H] Eq. 3
+  h_to_ha2_inh_.learn(v, eta, eps, ha2_.head(kHA2Half), ah.head(attn_units_));  // [H] Eq. 3
+  h_to_ha2_exc_.learn(v, eta, eps, ha2_.tail(kHA2Half), ah.tail(attn_units_));  // [H] Eq. 3
 }
 
 robot::Command ReentrantModel::step(const robot::Observation& obs) {
@@ -453,11 +462,11 @@ void ReentrantModel::fill_probe() {
   probe_.H9V9 = h_from_v_.mean_block(a9, kArea, a9, kArea);
   probe_.H1V9 = h_from_v_.mean_block(a1, kArea, a9, kArea);
   probe_.H9V1 = h_from_v_.mean_block(a9, kArea, a1, kArea);
-  // area 1 is column block 0 of the inhibitory projections; area 9 is block 3 of the excitatory ones
+  // area 1 is column block 0 of the inhibitory projections; area 9 is block n - 2 of the excitatory ones
   probe_.V1_VA2inh = v_to_va2_inh_.mean_block(0, kVA2Half, a1, kArea);
-  probe_.V9_VA2exc = v_to_va2_exc_.mean_block(0, kVA2Half, a9 - kFeature / 2, kArea);
+  probe_.V9_VA2exc = v_to_va2_exc_.mean_block(0, kVA2Half, a9 - (kFeature - attn_units_), kArea);
   probe_.H1_HA2inh = h_to_ha2_inh_.mean_block(0, kHA2Half, a1, kArea);
-  probe_.H9_HA2exc = h_to_ha2_exc_.mean_block(0, kHA2Half, a9 - kFeature / 2, kArea);
+  probe_.H9_HA2exc = h_to_ha2_exc_.mean_block(0, kHA2Half, a9 - (kFeature - attn_units_), kArea);
   probe_.texture = texture_;
   probe_.fovea_gate = fovea_gate_;
   probe_.frustration = frustration_;

@@ -88,6 +88,7 @@ class ReentrantModel {
   void fill_probe();
 
   ReentrantParams p_;
+  int attn_units_;  // feature units from each end onto VA2 / HA2 (model.attention_areas x kArea)
   Rng rng_;
 
   // population codes

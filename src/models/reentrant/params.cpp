@@ -27,6 +27,8 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Initial reentrant weight: small, so V and H are nearly uncoupled before learning.");
     t.real("model.w0_attention", &P::w0_attention, 0.005, Bounds::at_least(0), "1",
            "Initial feature -> attention weight: small, so VA2/HA2 barely modulate before learning; Eq. 3 growth is proportional to it.");
+    t.integer("model.attention_areas", &P::attention_areas, 3, Bounds::closed(1, 5), "areas",
+              "Areas from each end of a feature map projecting onto the attention map: 1..n onto the inhibitory, 11-n..10 onto the excitatory population ([H] 3: non-textured / non-conductive areas onto the inhibitory one, strongly textured / conductive onto the excitatory one); with 5 every area projects.");
     t.real("model.feature_sigma", &P::feature_sigma, 0.06, Bounds::above(0), "coded value",
            "Feature-map tuning width; value 0 is centred on area 1, value 1 on area 9 (0.125 per area), so V1/H1 and V9/H9 do not overlap.");
     t.real("model.skin_sigma", &P::skin_sigma, 0.12, Bounds::above(0), "IR fraction",
@@ -61,6 +63,8 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
               "Half size of the window where the saccade target is refined to the brightness centroid.");
     t.integer("model.focus_radius", &P::focus_radius, 2, Bounds::at_least(0), "cells",
               "VA1 cells within this radius of the attended peak drive the wheel motor map (focus of attention).");
+    t.boolean("model.eye_hold", &P::eye_hold, true,
+              "While the arm is down exploring (HA1 arm group above 0.5), the eye makes no saccade and stays on the attended spot, as the body holds still.");
     t.real("model.attention_persistence", &P::attention_persistence, 1.0, Bounds::at_least(0), "1",
            "When the eye picks the strongest |VA1| cell, cells in the previous focus count (1 + this) times: attention stays on one object rather than hopping between spots of similar strength (which makes the body oscillate).");
     t.real("model.va1_gain", &P::va1_gain, 1.0, Bounds::above(0), "1",

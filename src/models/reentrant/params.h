@@ -21,6 +21,7 @@ struct ReentrantParams {
   // initial weights
   double w0_reentry = 0;     // initial reentrant weight, 1
   double w0_attention = 0;   // initial feature -> attention weight, 1
+  int attention_areas = 0;   // areas from each end of a feature map onto VA2/HA2's populations
   // population codes
   double feature_sigma = 0;  // feature-map tuning width, coded value (0..1)
   double skin_sigma = 0;     // skin-map tuning width, IR fraction
@@ -41,6 +42,7 @@ struct ReentrantParams {
   double eye_threshold = 0;  // |VA1| below which the eye returns to rest, 1
   int eye_window = 0;        // half size of the saccade refinement window, px
   int focus_radius = 0;
+  bool eye_hold = false;  // no saccade while the arm explores
   double attention_persistence = 0;  // selection bonus of the previous focus of attention, 1      // VA1 cells around the peak passed to the wheel map
   // attention maps
   double va1_gain = 0;       // tonic gain of VA1 on the sensory drive

@@ -28,7 +28,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.real("model.w0_attention", &P::w0_attention, 0.005, Bounds::at_least(0), "1",
            "Initial feature -> attention weight: small, so VA2/HA2 barely modulate before learning; Eq. 3 growth is proportional to it.");
     t.integer("model.attention_areas", &P::attention_areas, 3, Bounds::closed(1, 5), "areas",
-              "Areas from each end of a feature map projecting onto the attention map: 1..n onto the inhibitory, 11-n..10 onto the excitatory population ([H] 3: non-textured / non-conductive areas onto the inhibitory one, strongly textured / conductive onto the excitatory one); with 5 every area projects.");
+              "Areas from each end of a feature map projecting onto the attention map: 1..n onto the inhibitory, 11-n..10 onto the excitatory population ([H] 3 names only non-textured / non-conductive areas for the inhibitory one and strongly textured / conductive ones for the excitatory one); the middle areas project nowhere. 3, not 5 (every area): a lifted striped peg, partly out of view, codes texture ~0.5 (area 5), drove the inhibitory population during every conductive hold, and Eq. 3's decay then eroded the learned V1 -> VA2inh weights; late plain explored 12.5-19.9 % against 18.6-26.2 % on seeds 1-5 (docs/model-reentrant.md).");
     t.real("model.feature_sigma", &P::feature_sigma, 0.06, Bounds::above(0), "coded value",
            "Feature-map tuning width; value 0 is centred on area 1, value 1 on area 9 (0.125 per area), so V1/H1 and V9/H9 do not overlap.");
     t.real("model.skin_sigma", &P::skin_sigma, 0.12, Bounds::above(0), "IR fraction",
@@ -64,7 +64,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.integer("model.focus_radius", &P::focus_radius, 2, Bounds::at_least(0), "cells",
               "VA1 cells within this radius of the attended peak drive the wheel motor map (focus of attention).");
     t.boolean("model.eye_hold", &P::eye_hold, true,
-              "While the arm is down exploring (HA1 arm group above 0.5), the eye makes no saccade and stays on the attended spot, as the body holds still.");
+              "While the arm is down exploring (HA1 arm group above 0.5), the eye makes no saccade and stays on the attended spot, as the body holds still (DEVIATION 11): otherwise the learned suppression of a plain peg being explored sent the eye to a striped one nearby and Eq. 3 grew the crossed reentrant weights (26 of 65 plain-hold steps with V9 > 0.2 in a seed-1 trace).");
     t.real("model.attention_persistence", &P::attention_persistence, 1.0, Bounds::at_least(0), "1",
            "When the eye picks the strongest |VA1| cell, cells in the previous focus count (1 + this) times: attention stays on one object rather than hopping between spots of similar strength (which makes the body oscillate).");
     t.real("model.va1_gain", &P::va1_gain, 1.0, Bounds::above(0), "1",

@@ -3,7 +3,7 @@
 // grip credited to the gripped object, as EncounterBook in src/experiment/trial.cpp) and prints
 // one line per encounter with what the robot's sensors and maps did during it. Ground truth is
 // used for the log only.
-//   reentrant_diag SEED STEPS [model.key=value ...] [attend=0.09] [angle=0.6] [leave=0.14] [drop_switched=1] [every=N]
+//   reentrant_diag SEED STEPS [model.key=value ...] [base=1] [attend=0.09] [angle=0.6] [leave=0.14] [drop_switched=1] [every=N]
 //                  [pgm=T0,T1]  (camera images of steps T0..T1 to /tmp/cam_T.pgm)
 #include <cmath>
 #include <cstdio>
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   double attend = 0.09, angle = 0.6, leave = 0.14;
   bool drop_switched = true;  // encounter.drop_switched
   long every = 0, pgm0 = -1, pgm1 = -1;
+  std::uint64_t base = 1;  // the run's base seed: SEED is the trial index within it
   reentrant::ReentrantParams p = reentrant::default_reentrant_params();
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
     if (k == "leave") { leave = std::atof(v.c_str()); continue; }
     if (k == "drop_switched") { drop_switched = v != "0"; continue; }
     if (k == "every") { every = std::atol(v.c_str()); continue; }
+    if (k == "base") { base = std::strtoull(v.c_str(), nullptr, 10); continue; }
     if (k == "pgm") { std::sscanf(v.c_str(), "%ld,%ld", &pgm0, &pgm1); continue; }
     const auto* spec = reentrant::reentrant_param_table().find(k);
     if (!spec) { std::fprintf(stderr, "unknown %s\n", k.c_str()); return 2; }
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
     if (!problem.empty()) { std::fprintf(stderr, "%s: %s\n", k.c_str(), problem.c_str()); return 2; }
   }
   world::OdeLibrary ode;
-  const std::uint64_t trial_seed_v = trial_seed(1, seed);
+  const std::uint64_t trial_seed_v = trial_seed(base, seed);
   world::World w(world::default_world_params(), world::default_objects_h(), trial_seed_v);
   reentrant::ReentrantModel m(p, stream_seed(trial_seed_v, 2));
   const auto& kinds = w.kinds();

@@ -40,11 +40,12 @@ robot::Observation empty_scene() {
   o.arm = 130;
   return o;
 }
-// a bright object: a disc-free rectangle of w x h pixels with top-left (x0, y0); striped if asked
-void object(robot::Observation& o, int x0, int y0, int w, int h, bool striped) {
+// a bright object: a disc-free rectangle of w x h pixels with top-left (x0, y0); striped if asked,
+// with dark stripes of brightness `dark` (100: fully textured; 195: half textured, about 0.5)
+void object(robot::Observation& o, int x0, int y0, int w, int h, bool striped, unsigned char dark = 100) {
   for (int y = y0; y < y0 + h; ++y)
     for (int x = x0; x < x0 + w; ++x)
-      o.camera[y * W + x] = striped && (((x - x0) / 3 + (y - y0) / 4) % 2) ? 100 : 235;
+      o.camera[y * W + x] = striped && (((x - x0) / 3 + (y - y0) / 4) % 2) ? dark : 235;
 }
 
 // the observation the robot would see next if wheels, eye, arm and gripper followed the command
@@ -360,12 +361,6 @@ TEST(Learning, OnlyWithValueAndSwitchable) {
   EXPECT_LE(e.probe().H1_HA2inh, w0);
 }
 
-// a half-textured patch: stripes of 195 on 235 (fovea texture about 0.5, the code's middle areas)
-void half_textured(robot::Observation& o, int x0, int y0) {
-  for (int y = y0; y < y0 + 20; ++y)
-    for (int x = x0; x < x0 + 20; ++x) o.camera[y * W + x] = (((x - x0) / 3 + (y - y0) / 4) % 2) ? 195 : 235;
-}
-
 TEST(Learning, AHalfTexturedViewLeavesThePlainSuppressionAlone) {
   // holding a conductive object while the fovea sees it only half textured (as a lifted striped
   // peg, partly out of view): with every area projecting (attention_areas 5) the middle areas
@@ -377,7 +372,7 @@ TEST(Learning, AHalfTexturedViewLeavesThePlainSuppressionAlone) {
     ReentrantModel m(p, 1);
     m.visual_to_va2_inh().weights().setConstant(0.05f);  // as after learning about plain objects
     robot::Observation o = empty_scene();
-    half_textured(o, 70, 60);
+    object(o, 70, 60, 20, 20, true, 195);  // half textured: the code's middle areas
     o.barrier = 255, o.gripper = 200, o.arm = 255, o.conductivity = 255;
     for (int t = 0; t < 30; ++t) follow(o, m.step(o)), o.arm = 255, o.gripper = 200;
     EXPECT_NEAR(m.probe().texture, 0.5, 0.15);

@@ -115,8 +115,8 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "How strongly holding (barrier and closed gripper) cancels the lowering drive: the arm lifts the grasped object.");
     t.real("model.focus_memory", &P::focus_memory, 0.97, Bounds::closed(0, 0.999), "1/step",
            "0 = off (the skin alone lowers the arm). > 0: the front skin lowers the arm only as far as the eye has focused a near object ([H] 1: 'once it has visually focused an object the robot starts exploring it'); the retention per step of that focus trace (0.97: ~3 s).");
-    t.real("model.focus_floor", &P::focus_floor, 0.3, Bounds::at_least(0), "activity",
-           "With the focus gate: attended VA1 activity below which the spot does not count as focused; a learned VA2 suppression that holds VA1 below it stops the exploration.");
+    t.real("model.focus_floor", &P::focus_floor, 0.4, Bounds::at_least(0), "activity",
+           "With the focus gate: attended VA1 activity below which the spot does not count as focused; a learned VA2 suppression that holds VA1 below it stops the exploration. 0.4 is below the unlearned near spots (0.5-0.9); at 0.3 a plain peg whose VA1 learning held at 0.3-0.5 was still explored. Measured, 20 trials x seeds 1-10 (docs/model-reentrant.md, 'The focus floor'): claims 91 / 96 / 99 / 97 of 140 at 0.3 / 0.35 / 0.4 / 0.45, late plain explored 17.0 / 14.7 / 13.9 / 12.4 %, but H1 -> HA2inh grows less as fewer plain pegs are explored.");
     t.real("model.focus_ref", &P::focus_ref, 0.7, Bounds::above(0), "activity",
            "With the focus gate: attended VA1 activity that counts as fully focused (focus = (VA1 - floor) / (ref - floor), clamped); unlearned spots of near objects measure 0.5-0.9.");
     t.real("model.skin_eye_gain", &P::skin_eye_gain, 10, Bounds::at_least(0), "1",

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <regex>
 #include <set>
 
 namespace categorize::experiment {
@@ -211,8 +212,10 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
                         fmt::format("\"{}\" is not an object kind (allowed: one of: {})", e.run.stop_kind,
                                     kind_names)});
 
-  // relations each module checks itself (messages name their keys)
+  // relations each module checks itself (messages name their keys; each is reported where the
+  // user set the first key it names, or against the experiment as a whole)
   if (problems.empty()) {
+    static const std::regex dotted_key("[a-z_]+\\.[a-z0-9_]+");
     auto add_lines = [&](const std::string& text) {
       std::size_t pos = 0;
       while (pos < text.size()) {
@@ -220,7 +223,15 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
         if (end == std::string::npos) end = text.size();
         std::string line = text.substr(pos, end - pos);
         while (!line.empty() && line.front() == ' ') line.erase(0, 1);
-        if (!line.empty()) problems.push_back(bad_input(e.source, line).problems().front());
+        if (!line.empty()) {
+          Problem p = bad_input(e.source, line).problems().front();
+          for (std::sregex_iterator k(line.begin(), line.end(), dotted_key), none; k != none; ++k)
+            if (settings.count(k->str())) {
+              p.where = settings.at(k->str()).where;
+              break;
+            }
+          problems.push_back(p);
+        }
         pos = end + 1;
       }
     };

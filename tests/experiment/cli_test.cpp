@@ -174,6 +174,14 @@ TEST_F(Cli, BadSet) {
   expect_bad("", "--set #1: model.beta: 1.3 is out of range (allowed: a number (0, 1))", "--set model.beta=1.3");
 }
 
+// a relation between two keys is reported where the user set one of them, with both values
+TEST_F(Cli, ARelationBetweenKeysPointsAtTheKeySet) {
+  expect_bad("[experiment]\ntrials = 2\n[model]\nfocus_ref = 0.2\n",
+             "x.toml:4:1: model.focus_ref (0.2) must be above model.focus_floor (0.4)");
+  expect_bad("", "--set #1: model.focus_ref (0.7) must be above model.focus_floor (0.8)",
+             "--set model.focus_floor=0.8");
+}
+
 TEST_F(Cli, ValidatePrintsTheResolvedConfiguration) {
   std::ofstream("x.toml") << "[model]\nbeta = 0.6\n";
   const auto r = run("validate x.toml");

@@ -216,7 +216,7 @@ TEST(BuiltIn, TheBuiltInDefaultIsExperimentsDefaultToml) {
 TEST_F(Files, RelationsBetweenKeysAreChecked) {
   write("x.toml", "[physics]\ndt = 0.003\ncontrol_dt = 0.1\n");
   EXPECT_EQ(problems("x.toml"),
-            Lines{"x.toml: physics.control_dt = 0.1 must be a whole multiple of physics.dt = 0.003"});
+            Lines{"x.toml:3:1: physics.control_dt = 0.1 must be a whole multiple of physics.dt = 0.003"});
   write("y.toml", "[encounter]\nattend_distance = 0.2\nleave_distance = 0.1\n");
   EXPECT_EQ(problems("y.toml"),
             Lines{"y.toml:3:1: encounter.leave_distance: must be larger than encounter.attend_distance (0.2)"});

@@ -37,7 +37,8 @@ void check(const ReentrantParams& p) {
     const auto problem = spec.check(reentrant_param_table().get(p, spec.key));
     if (!problem.empty()) problems += spec.key + ": " + problem + "\n";
   }
-  if (p.arm_down == p.arm_up) problems += fmt::format("model.arm_down must differ from model.arm_up (both {})\n", p.arm_up);
+  if (p.arm_down == p.arm_up)
+    problems += fmt::format("model.arm_down must differ from model.arm_up (both {})\n", p.arm_up);
   if (p.focus_ref <= p.focus_floor)
     problems += fmt::format("model.focus_ref ({}) must be above model.focus_floor ({})\n", p.focus_ref, p.focus_floor);
   if (!problems.empty()) throw std::invalid_argument(problems);

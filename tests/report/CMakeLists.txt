@@ -9,3 +9,6 @@ foreach(m h s)
   add_test(NAME report.formats_${m}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/formats.sh $<TARGET_FILE:categorize> ${CMAKE_CURRENT_SOURCE_DIR} ${m})
 endforeach()
+# scripts/claims-over-seeds.sh: the golden [H] case over two seeds
+add_test(NAME report.claims_over_seeds
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/claims_over_seeds.sh $<TARGET_FILE:categorize> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# scripts/claims-over-seeds.sh on the golden [H] case: the run of its own seed (11) is the golden
+# run; claims.csv has one row per claim and seed, agreeing with each report.md; a second call
+# re-runs nothing; bad seeds and bad --set values exit 2 with the message.
+# Arguments: BIN SOURCE_DIR
+set -euo pipefail
+bin=$1
+src=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+script="$src/scripts/claims-over-seeds.sh"
+exp="$src/tests/golden/h-short/experiment.toml"
+export CATEGORIZE=$bin OUT=$tmp/out
+"$script" "$exp" "11 12" > "$tmp/stdout" 2> "$tmp/stderr" || fail "exit $?: $(cat "$tmp/stderr")"
+cmp -s "$src/tests/golden/h-short/expected/encounters.csv" "$tmp/out/seed-11/encounters.csv" ||
+  fail "seed 11 is not the golden run"
+[ "$(head -1 "$tmp/out/claims.csv")" = "seed,figure,claim,measured,holds" ] || fail "claims.csv header"
+[ "$(wc -l < "$tmp/out/claims.csv")" -eq 29 ] || fail "claims.csv: $(wc -l < "$tmp/out/claims.csv") lines, not 1 + 2 x 14"
+for s in 11 12; do
+  held=$(grep -c '| yes |$' "$tmp/out/seed-$s/report/report.md" || true)
+  grep -qx "seed $s: $held of 14 claims hold" "$tmp/stdout" || fail "seed $s: expected $held held; got: $(cat "$tmp/stdout")"
+  [ "$(grep -c "^$s,.*,yes$" "$tmp/out/claims.csv" || true)" -eq "$held" ] || fail "claims.csv disagrees with seed $s's report"
+done
+grep -q '^11,Fig 10,"final matched reentrant weights (V1H1, V9H9, H1V1, H9V9) >= 2x the crossed ones","' "$tmp/out/claims.csv" ||
+  fail "a claim with commas is not one quoted CSV field"
+grep -qE '^  [0-2] of 2  Fig 7  first 5 plain encounters explored >= 90 %$' "$tmp/stdout" || fail "per-claim summary"
+# a second call reports again and re-runs nothing
+before=$(stat -c %.9Y "$tmp"/out/seed-12/trials/*/result.csv)
+sleep 1
+"$script" "$exp" "11 12" > "$tmp/stdout2" 2>/dev/null || fail "second call exit $?"
+[ "$(stat -c %.9Y "$tmp"/out/seed-12/trials/*/result.csv)" = "$before" ] || fail "the second call re-ran seed 12"
+cmp -s "$tmp/stdout" "$tmp/stdout2" || fail "the second call printed something else"
+# bad input
+rc=0; msg=$("$script" "$exp" "11 x" 2>&1) || rc=$?
+[ $rc -eq 2 ] && [ "$msg" = '"x" is not a seed (a non-negative integer)' ] || fail "bad seed: exit $rc, $msg"
+rc=0; msg=$(OUT=$tmp/bad "$script" "$exp" "11" --set model.beta=3 2>&1) || rc=$?
+[ $rc -eq 2 ] || fail "bad --set: exit $rc"
+grep -qx -- '--set #1: model.beta: 3 is out of range (allowed: a number (0, 1))' <<< "$msg" || fail "bad --set: $msg"
+echo "claims over seeds: ok"

@@ -213,7 +213,7 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
                                     kind_names)});
 
   // relations each module checks itself (messages name their keys; each is reported where the
-  // user set the first key it names, or against the experiment as a whole)
+  // user set the first of its keys that the user set at all, else against the experiment)
   if (problems.empty()) {
     static const std::regex dotted_key("[a-z_]+\\.[a-z0-9_]+");
     auto add_lines = [&](const std::string& text) {
@@ -227,7 +227,7 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
           Problem p = bad_input(e.source, line).problems().front();
           for (std::sregex_iterator k(line.begin(), line.end(), dotted_key), none; k != none; ++k)
             if (settings.count(k->str())) {
-              p.where = settings.at(k->str()).where;
+              p.where = where_of(k->str());
               break;
             }
           problems.push_back(p);

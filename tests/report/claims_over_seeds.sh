@@ -15,6 +15,8 @@ export CATEGORIZE=$bin OUT=$tmp/out
 "$script" "$exp" "11 12" > "$tmp/stdout" 2> "$tmp/stderr" || fail "exit $?: $(cat "$tmp/stderr")"
 cmp -s "$src/tests/golden/h-short/expected/encounters.csv" "$tmp/out/seed-11/encounters.csv" ||
   fail "seed 11 is not the golden run"
+grep -q '^seed = 12 ' "$tmp/out/seed-12/config.toml" || fail "seed-12 was not run with base seed 12"
+cmp -s "$tmp/out/seed-11/encounters.csv" "$tmp/out/seed-12/encounters.csv" && fail "seeds 11 and 12 gave the same run"
 [ "$(head -1 "$tmp/out/claims.csv")" = "seed,figure,claim,measured,holds" ] || fail "claims.csv header"
 [ "$(wc -l < "$tmp/out/claims.csv")" -eq 29 ] || fail "claims.csv: $(wc -l < "$tmp/out/claims.csv") lines, not 1 + 2 x 14"
 for s in 11 12; do
@@ -27,7 +29,6 @@ grep -q '^11,Fig 10,"final matched reentrant weights (V1H1, V9H9, H1V1, H9V9) >=
 grep -qE '^  [0-2] of 2  Fig 7  first 5 plain encounters explored >= 90 %$' "$tmp/stdout" || fail "per-claim summary"
 # a second call reports again and re-runs nothing
 before=$(stat -c %.9Y "$tmp"/out/seed-12/trials/*/result.csv)
-sleep 1
 "$script" "$exp" "11 12" > "$tmp/stdout2" 2>/dev/null || fail "second call exit $?"
 [ "$(stat -c %.9Y "$tmp"/out/seed-12/trials/*/result.csv)" = "$before" ] || fail "the second call re-ran seed 12"
 cmp -s "$tmp/stdout" "$tmp/stdout2" || fail "the second call printed something else"

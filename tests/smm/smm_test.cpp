@@ -516,18 +516,28 @@ TEST(GraspMovement, BiasTriggersAGraspAfterCirclingAndALiftRewardsTheAssociation
   EXPECT_EQ(m.step(plant.observe(m)).gripper, 0.0);  // gripper open again, carrying on
 }
 
-TEST(GraspMovement, AFailedLiftLetsGoAndTeachesAvoiding) {
-  SmmModel m(defaults(), 2);
-  Plant plant;
-  plant.liftable = false;
-  const PlantRun r = run_plant(m, plant, 200);
-  ASSERT_GT(r.first_grasp, 0);
-  EXPECT_EQ(r.carry, -1);
-  EXPECT_EQ(r.max_fail, 1.0);
-  EXPECT_GT(r.max_avoid, 0.5);
-  ASSERT_GT(r.free_again, r.first_grasp);
-  EXPECT_EQ(m.grasp_weights().maxCoeff(), 0.0f);  // no value signal: nothing grows
-  EXPECT_GT(m.avoid_weights().maxCoeff(), 0.0f);
+// The default is the paper's single value system: a failed lift lets go and drives the robot on,
+// but teaches nothing; with model.fail_value_gain > 0 it also teaches the avoid association.
+TEST(GraspMovement, AFailedLiftLetsGoAndTeachesAvoidingOnlyWithAFailureValue) {
+  for (double fail_value_gain : {0.0, 1.0}) {
+    SmmParams p = defaults();
+    ASSERT_EQ(p.fail_value_gain, 0.0);
+    p.fail_value_gain = fail_value_gain;
+    SmmModel m(p, 2);
+    Plant plant;
+    plant.liftable = false;
+    const PlantRun r = run_plant(m, plant, 200);
+    ASSERT_GT(r.first_grasp, 0);
+    EXPECT_EQ(r.carry, -1);
+    EXPECT_EQ(r.max_fail, 1.0);
+    EXPECT_GT(r.max_avoid, 0.5);  // the robot moves on either way
+    ASSERT_GT(r.free_again, r.first_grasp);
+    EXPECT_EQ(m.grasp_weights().maxCoeff(), 0.0f);  // no lift, no value signal: nothing grows
+    if (fail_value_gain > 0)
+      EXPECT_GT(m.avoid_weights().maxCoeff(), 0.0f);
+    else
+      EXPECT_EQ(m.avoid_weights().maxCoeff(), 0.0f);
+  }
 }
 
 // DEVIATION [S] 2.3 ("if not it moves on"): after a failed lift the avoid drive L inhibits turn

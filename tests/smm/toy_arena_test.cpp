@@ -58,9 +58,11 @@ void run(SmmModel& m, toy::Arena& arena, long steps, Phase& ph) {
 
 // The paper's Table 1 effect is NOT asserted here (it is not reproduced yet, see docs/model-smm.md):
 // only that the loop runs, both kinds are met and grasped by the bias, small pegs get lifted, and
-// both associations learn from their own value signals.
+// both associations learn from their own value signals (the avoid one only with a failure value:
+// model.fail_value_gain, 0 by default, the paper's single value system).
 TEST(ToyArena, ClosedLoopRunsAndBothAssociationsLearn) {
-  const SmmParams p = smm_param_table().defaults();
+  SmmParams p = smm_param_table().defaults();
+  p.fail_value_gain = 1;
   SmmModel m(p, 17);
   toy::Arena arena(20, 20, 23);
   Phase before, training, after;

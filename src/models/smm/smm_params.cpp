@@ -130,9 +130,12 @@ ParamTable<SmmParams> build() {
          "(0.6 q_tau (1 - exp(-3/q_tau)) = 1.1); circling in the arena is rarely at full activity, "
          "and a single peg is grasped after ~40 steps (Table 1 'before': ~40 steps). 0.45 left "
          "arena encounters at Q ~0.97 (measured)");
-  t.real("model.smm_q_gain", &P::smm_q_gain, 2.0, Bounds::at_least(0), "1/s",
+  t.real("model.smm_q_gain", &P::smm_q_gain, 6.0, Bounds::at_least(0), "1/s",
          "gain of the SMM onto Q (c sum_j w_j a_j / sum_j a_j, a weighted mean weight <= eta/epsilon): a "
-         "fully formed association (mean weight ~0.5) adds ~1/s, about twice the designer's bias");
+         "fully formed association (mean weight ~0.5) adds ~3/s, five times the designer's bias, so after "
+         "learning the association, not the bias, sets when the robot grasps ([S] 2.3: the bias 'should "
+         "be tuned'). Measured (docs/model-smm.md, 'The paper's single value system'): 2 / 4 / 6 / 8 give "
+         "small pegs 12.4 / 8.2 / 6.1 / 4.1 steps around after learning (23.5 before)");
   t.real("model.leave_q_inhibition", &P::leave_q_inhibition, 1.0, Bounds::at_least(0), "1/s",
          "the avoid drive L drains Q: avoiding and grasping are opposite uses of the same encounter");
   t.real("model.grasp_brake", &P::grasp_brake, 0.5, Bounds::closed(0, 1), "1",
@@ -181,9 +184,11 @@ ParamTable<SmmParams> build() {
          "value signal v = smoothstep ramp of the weight sensor centred here (exactly 0 below "
          "threshold - width, so Eq. 4 is silent without a lift); a lifted 3 g peg reads ~150 in the world");
   t.real("model.weight_width", &P::weight_width, 10, Bounds::above(0), "raw", "half width of the v ramp");
-  t.real("model.fail_value_gain", &P::fail_value_gain, 1.0, Bounds::closed(0, 1), "1",
-         "DEVIATION: value of a failed lift (peg in the fingers, arm lifting, weight low) for the "
-         "SMM -> avoid association; 0 gives the paper's single value system");
+  t.real("model.fail_value_gain", &P::fail_value_gain, 0.0, Bounds::closed(0, 1), "1",
+         "value of a failed lift (peg in the fingers, arm lifting, weight low) for the SMM -> avoid "
+         "association; 0 (default) is the paper's single value system ([S] 3: 'weights are only modified "
+         "if the peg is liftable'); > 0 is a DEVIATION, measured to push both sizes away alike and to "
+         "cost the two step claims (docs/model-smm.md)");
 
   t.real("model.value_memory", &P::value_memory, 0.8, Bounds::closed(0, 1), "1/step",
          "both value systems decay with this retention after their event (~5 steps): the harness "

@@ -81,7 +81,7 @@ struct SmmParams {
   // value systems
   double weight_threshold = 0;  // raw 0..255
   double weight_width = 0;      // raw
-  double fail_value_gain = 0;   // 1, value of a failed lift for the avoid association
+  double fail_value_gain = 0;   // value of a failed lift for the avoid association (0: the paper's single value system)
   double value_memory = 0;      // 1/step retention of both value signals
 
   // avoid drive L (learned part of avoid obstacle)

@@ -182,7 +182,8 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   avoid_drive_ += dt * (std::max(0.0, drive) * (1.0 - avoid_drive_) - avoid_drive_ / p_.leave_tau);
   avoid_drive_ = std::clamp(avoid_drive_, 0.0, 1.0);
 
-  // [S] Eq. 4 for both associations, gated by their value signals
+  // [S] Eq. 4 for both associations, gated by their value signals; the avoid one learns only with
+  // model.fail_value_gain > 0 (DEVIATION, off by default: the paper's single value system)
   if (learning_) {
     const Eigen::VectorXf& pre = p_.circling_trace ? trace_ : a;
     const auto eta = static_cast<float>(p_.eta), eps = static_cast<float>(p_.epsilon);

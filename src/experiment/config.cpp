@@ -179,6 +179,15 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
   for (const auto& [key, s] : settings) {
     auto it = index.find(key);
     if (it == index.end()) {
+      // a key of the other model: say which model it belongs to
+      const bool smm = e.run.model == "smm";
+      const auto& other = smm ? reentrant::reentrant_param_table().specs() : smm::smm_param_table().specs();
+      if (std::any_of(other.begin(), other.end(), [&](const ParamSpec& o) { return o.key == key; })) {
+        problems.push_back({s.where, key,
+                            fmt::format("not a key of model {}: it belongs to model {} (experiment.model)", e.run.model,
+                                        smm ? "reentrant" : "smm")});
+        continue;
+      }
       const auto guess = closest_key(key, known);
       problems.push_back({s.where, key, guess.empty() ? "unknown key"
                                                       : fmt::format("unknown key (did you mean {}?)", guess)});

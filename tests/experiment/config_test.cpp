@@ -141,11 +141,14 @@ TEST_F(Files, BadSetOverride) {
             Lines{"--set #1: nonsense: expected KEY=VALUE, e.g. --set model.beta=0.6"});
 }
 
+// a key of the other model says which model it belongs to
 TEST_F(Files, ModelKeysDependOnTheModel) {
   write("x.toml", "[experiment]\nmodel = \"smm\"\nstop_kind = \"small\"\n[model]\nalpha = 0.5\n");
-  const auto p = problems("x.toml");
-  ASSERT_EQ(p.size(), 1u);
-  EXPECT_EQ(p[0].rfind("x.toml:5:1: model.alpha: unknown key", 0), 0u) << p[0];
+  EXPECT_EQ(problems("x.toml"),
+            Lines{"x.toml:5:1: model.alpha: not a key of model smm: it belongs to model reentrant (experiment.model)"});
+  write("y.toml", "[model]\nsmm_q_gain = 3\n");
+  EXPECT_EQ(problems("y.toml"),
+            Lines{"y.toml:2:1: model.smm_q_gain: not a key of model reentrant: it belongs to model smm (experiment.model)"});
 }
 
 TEST_F(Files, UnknownModel) {

@@ -162,6 +162,10 @@ const ParamTable<WorldParams>& world_param_table() {
               "beam height: below the 2 cm object tops")
         .real("sensors.ir_exponent", &P::ir_exponent, 2.0, Bounds::closed(0.5, 5), "1",
               "reading 1023 (1 - d/range)^e: steep near the body like reflected IR")
+        .real("sensors.ir_integrate", &P::ir_integrate, 0, Bounds::closed(0, 1), "1",
+              "share of the reading that is the sensitivity-weighted mean over the cone's beams instead of "
+              "its strongest beam: reflected light summed over the cone, so a wide object reads higher than "
+              "a narrow one at the same distance (0: the strongest beam only)")
         .real("sensors.ir_cone", &P::ir_cone, 0.35, Bounds::closed(0, 1.2), "rad",
               "half-power angle of the IR cone: 17 beams over +-2 ir_cone with Gaussian sensitivity "
               "2^-(angle/ir_cone)^2 (1/2 at ir_cone; the old 5 beams' weights are its samples): smooth "

@@ -54,6 +54,11 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
     }
     return w;
   }();
+  static const double weight_sum = [] {
+    double total = 0;
+    for (double v : weights) total += v;
+    return total;
+  }();
   const double start = body_radius + 0.0005;  // a hair outside the body
   for (int i = 0; i < robot::kIrCount; ++i) {
     const double a = heading + kSensorAngles[i];
@@ -77,12 +82,17 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
         if (t >= 0 && t < d[k]) d[k] = t;
       }
     }
-    double best = 0;
+    double best = 0, sum = 0;
     for (int k = 0; k < kIrBeams; ++k) {
       if (2 * k == kIrBeams - 1)
         out.beam[i] = {ox, oy, ox + std::min(d[k], p.ir_range) * dx[k], oy + std::min(d[k], p.ir_range) * dy[k]};
-      if (d[k] < p.ir_range) best = std::max(best, weights[k] * std::pow(1 - d[k] / p.ir_range, p.ir_exponent));
+      if (d[k] < p.ir_range) {
+        const double e = weights[k] * std::pow(1 - d[k] / p.ir_range, p.ir_exponent);
+        best = std::max(best, e);
+        sum += e;
+      }
     }
+    if (p.ir_integrate > 0) best = (1 - p.ir_integrate) * best + p.ir_integrate * sum / weight_sum;
     double r = 1023 * best;
     if (r > 0 && p.ir_noise_sd > 0) r += noise.normal(0, p.ir_noise_sd);
     out.reading[i] = r > 0 ? std::clamp(std::round(r), 1.0, 1023.0) : 0.0;

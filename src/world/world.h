@@ -95,6 +95,7 @@ struct WorldParams {
   double ir_range;            // m, reading 0 beyond
   double ir_height;           // m, height of the IR beams
   double ir_exponent;         // 1, reading = 1023 (1 - d/range)^exponent
+  double ir_integrate;        // 1, share of the reading that is the cone-weighted mean over beams (0: the peak beam)
   double ir_cone;             // rad, half-power angle of the emission cone (17 beams over +-2 ir_cone)
   double ir_noise_sd;         // raw, Gaussian, added to readings in range
   double ambient_base;        // raw, ambient reading in the dark

@@ -93,6 +93,33 @@ TEST(Ir, SmallPegBesideTheBodyIsSeenEverywhereAndSmoothly) {
   }
 }
 
+// sensors.ir_integrate: with the strongest beam only (0) a 1.5 cm and a 3 cm peg on the axis of the
+// left sensor at the same gap read the same (the axis beam is nearest and weighs most for both); with
+// the cone-weighted mean (1) the wider peg reads higher, the more so the farther away (measured wide /
+// narrow 1.02, 1.09, 1.24, 1.27 at gaps of 5, 10, 20, 30 mm), and a share in between mixes the two.
+TEST(Ir, IntegratingTheConeShowsThePegsWidth) {
+  auto left_reading = [](double integrate, double diameter, double gap) {
+    WorldParams p = quiet_params(0.5, 0.5, 0);
+    p.ir_integrate = integrate;
+    World w(p, {kind("peg", 1, diameter)}, 4);
+    w.place_object(0, 0.5, 0.5 + 0.0275 + diameter / 2 + gap);
+    w.place_robot({0.5, 0.5, 0});
+    return w.observation().ir[0];
+  };
+  double last_ratio = 1;
+  for (double gap : {0.005, 0.01, 0.02, 0.03}) {
+    const double narrow0 = left_reading(0, 0.015, gap), wide0 = left_reading(0, 0.03, gap);
+    const double narrow1 = left_reading(1, 0.015, gap), wide1 = left_reading(1, 0.03, gap);
+    EXPECT_GT(narrow0, 50) << gap;
+    EXPECT_EQ(narrow0, wide0) << gap;
+    EXPECT_GT(wide1 / narrow1, last_ratio) << gap;  // the farther, the smaller a part of the cone the narrow peg fills
+    last_ratio = wide1 / narrow1;
+    if (gap >= 0.02) EXPECT_GT(last_ratio, 1.2) << gap;
+    EXPECT_LT(wide1, wide0) << gap;  // the mean over the cone is below its strongest beam
+    EXPECT_NEAR(left_reading(0.5, 0.03, gap), (wide0 + wide1) / 2, 1.0) << gap;
+  }
+}
+
 TEST(Ir, NoiseIsConfigurableAndOnlyInRange) {
   WorldParams p = quiet_params(0.5, 0.5, 0);
   p.ir_noise_sd = 20;

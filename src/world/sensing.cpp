@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 
 namespace categorize::world::detail {
 
@@ -54,11 +55,7 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
     }
     return w;
   }();
-  static const double weight_sum = [] {
-    double total = 0;
-    for (double v : weights) total += v;
-    return total;
-  }();
+  static const double weight_sum = std::accumulate(weights.begin(), weights.end(), 0.0);
   const double start = body_radius + 0.0005;  // a hair outside the body
   for (int i = 0; i < robot::kIrCount; ++i) {
     const double a = heading + kSensorAngles[i];

@@ -79,18 +79,19 @@ void read_ir(const WorldParams& p, const Scene& s, double x, double y, double he
         if (t >= 0 && t < d[k]) d[k] = t;
       }
     }
-    double best = 0, sum = 0;
+    double peak = 0, sum = 0;
     for (int k = 0; k < kIrBeams; ++k) {
       if (2 * k == kIrBeams - 1)
         out.beam[i] = {ox, oy, ox + std::min(d[k], p.ir_range) * dx[k], oy + std::min(d[k], p.ir_range) * dy[k]};
       if (d[k] < p.ir_range) {
         const double e = weights[k] * std::pow(1 - d[k] / p.ir_range, p.ir_exponent);
-        best = std::max(best, e);
+        peak = std::max(peak, e);
         sum += e;
       }
     }
-    if (p.ir_integrate > 0) best = (1 - p.ir_integrate) * best + p.ir_integrate * sum / weight_sum;
-    double r = 1023 * best;
+    // sensors.ir_integrate: a share of the reading is the sensitivity-weighted mean over the cone
+    const double level = p.ir_integrate > 0 ? (1 - p.ir_integrate) * peak + p.ir_integrate * sum / weight_sum : peak;
+    double r = 1023 * level;
     if (r > 0 && p.ir_noise_sd > 0) r += noise.normal(0, p.ir_noise_sd);
     out.reading[i] = r > 0 ? std::clamp(std::round(r), 1.0, 1023.0) : 0.0;
   }

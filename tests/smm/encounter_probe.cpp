@@ -60,6 +60,17 @@ int main(int argc, char** argv) {
   //   attempts circ-before-first-grasp mean-input-before-first-grasp(18) mean-input-over-the-first-13-of-them(18)
   //   mean G and A (the two association read-outs) before the first grasp
   FILE* inputs = std::getenv("SMM_ENC_INPUTS") ? std::fopen(std::getenv("SMM_ENC_INPUTS"), "a") : nullptr;
+  // SMM_ENC_STEPS=FILE appends per step (for offline replay of the map and Eq. 4, docs/variants/s_replay.py):
+  //   trial phase learning encounter kind(or -) circling pre-grasp map-gate contact value Q/threshold G F L A input(dim)
+  //   preceded by one line "M" with the map's initial weights (dim x units, column by column)
+  FILE* steps_out = std::getenv("SMM_ENC_STEPS") ? std::fopen(std::getenv("SMM_ENC_STEPS"), "a") : nullptr;
+  if (steps_out) {
+    std::fprintf(steps_out, "M");
+    const Eigen::MatrixXf& mw = m.map().weights();
+    for (Eigen::Index i = 0; i < mw.cols(); ++i)
+      for (Eigen::Index d = 0; d < mw.rows(); ++d) std::fprintf(steps_out, " %.9g", mw(d, i));
+    std::fprintf(steps_out, "\n");
+  }
   int stats[3][2][2]{};  // phase x kind x grasped
   auto open = [&](int i) {
     for (double* v : {in_sum, in_last, in_pre, in_first}) std::fill(v, v + 18, 0.0);
@@ -135,6 +146,15 @@ int main(int argc, char** argv) {
                     o.forward.left, o.forward.right, o.avoid.left, o.avoid.right, o.turn.left, o.turn.right,
                     o.leave.left, o.leave.right, o.nest.left, o.nest.right, o.grasp.left, o.grasp.right);
       }
+    }
+    if (steps_out) {
+      std::fprintf(steps_out, "%d %d %d %d %s %d %d %.6g %.6g %.6g %.6g %.6g", trial, phase, phase > 0 ? 1 : 0, current,
+                   current >= 0 ? w.kinds()[w.objects()[current].kind].name.c_str() : "-", p.circling ? 1 : 0,
+                   current >= 0 && attempts == 0 ? 1 : 0, p.map_gate, p.contact, p.value, p.q / e.smm.q_threshold,
+                   p.grasp_assoc);
+      std::fprintf(steps_out, " %.6g %.6g %.6g", p.fail_value, p.avoid_drive, p.avoid_assoc);
+      for (Eigen::Index d = 0; d < m.input().size(); ++d) std::fprintf(steps_out, " %.6g", m.input()[d]);
+      std::fprintf(steps_out, "\n");
     }
     w.step(cmd);
     const auto pose = w.robot_pose();

@@ -220,6 +220,8 @@ robot::Command SmmModel::step(const robot::Observation& obs) {
   probe_.grasp_assoc = grasp_assoc;
   probe_.avoid_assoc = avoid_assoc;
   probe_.phase = static_cast<int>(phase_);
+  probe_.contact = contact;
+  probe_.map_gate = circling_gate;
   return cmd;
 }
 

@@ -47,6 +47,8 @@ struct Probe {
   double avoid_assoc = 0;             // A: avoid association of the current map activity (times the contact)
   int phase = 0;                      // GraspPhase
   const float* normalized = nullptr;  // (1 - beta) a, in [0, 1]
+  double contact = 0;                 // contact trace of turn towards object (the larger side)
+  double map_gate = 0;                // gain of the Kohonen update and of the circling trace this step
 };
 
 // Output of each process onto the speed quantities in the last step ([S] Eq. 1 terms).

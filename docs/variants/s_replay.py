@@ -21,6 +21,8 @@ Options k=v (defaults = the model's defaults):
   pre_share  1 = Eq. 4's presynaptic activity (and the trace) is each unit's share a_j / sum_k a_k
   fail_gain  > 0 = the avoid association learns from failed lifts (model.fail_value_gain); the read-out
              is then G - comp A (comp = model.assoc_competition)
+  side       N = an N x N map with its own random initial weights (the recorded ones are 10 x 10)
+  omega_w    weight of the angular velocity in Eq. 3's distance (1 = as the model)
   oracle     1 = (auc) read out with w = the mean share over the small pegs' pre-grasp circling of the
              learning phase instead of Eq. 4
 Needs python3-numpy (/usr/bin/python3 on Debian).
@@ -29,8 +31,8 @@ import sys
 import numpy as np
 
 DEF = dict(beta=0.8, rate=0.1, rate_final=0.01, radius=3.0, radius_final=0.7, decay=2000.0, trace=0.2,
-           eta=0.05, eps=0.02, scale=1.0, contact=1.0, pre_share=0, fail_gain=0.0, comp=1.0, oracle=0)
-COLS = 10  # model.smm_cols
+           eta=0.05, eps=0.02, scale=1.0, contact=1.0, pre_share=0, fail_gain=0.0, comp=1.0, oracle=0, side=0,
+           omega_w=1.0)
 MIRROR = [5, 4, 3, 2, 1, 0, 7, 6]  # IR sensors left <-> right
 
 
@@ -53,8 +55,17 @@ def replay(d, o):
     per step and each step's map activity a"""
     p = dict(DEF, **o)
     W = d['w0'].copy()
+    cols = 10  # model.smm_cols
+    if p['side']:  # a side x side map, drawn like the model's: uniform over IR 0..1023/64, omega +-3 units
+        cols = int(p['side'])
+        rng = np.random.default_rng(1)
+        lo = np.r_[np.zeros(8), -3.0 * np.ones(W.shape[1] - 8)]
+        hi = np.r_[np.full(8, 1023 / 64), 3.0 * np.ones(W.shape[1] - 8)]
+        W = rng.uniform(lo, hi, (cols * cols, W.shape[1])).astype(np.float32)
     n = W.shape[0]
-    row, col = np.divmod(np.arange(n), COLS)
+    row, col = np.divmod(np.arange(n), cols)
+    dw = np.ones(W.shape[1], np.float32)
+    dw[8:] = p['omega_w']  # weight of the angular velocity in the distance
     beta, scale2 = np.float32(p['beta']), np.float32(p['scale'] ** 2)
     eta, eps = np.float32(p['eta']), np.float32(p['eps'])
     act, trace, w, u = (np.zeros(n, np.float32) for _ in range(4))
@@ -62,7 +73,7 @@ def replay(d, o):
     G = np.zeros(len(d['x']))
     acts = np.zeros((len(d['x']), n), np.float32)
     for t, x in enumerate(d['x']):
-        act = beta * act + np.exp(np.float32(-0.5) * ((W - x) ** 2).sum(1) * scale2)  # [S] Eq. 3
+        act = beta * act + np.exp(np.float32(-0.5) * (((W - x) ** 2) * dw).sum(1) * scale2)  # [S] Eq. 3
         a = (np.float32(1) - beta) * act
         acts[t] = a
         learning = d['phase'][t] >= 1

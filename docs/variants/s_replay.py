@@ -23,6 +23,7 @@ Options k=v (defaults = the model's defaults):
              is then G - comp A (comp = model.assoc_competition)
   side       N = an N x N map with its own random initial weights (the recorded ones are 10 x 10)
   omega_w    weight of the angular velocity in Eq. 3's distance (1 = as the model)
+  first      K = only encounters with at least K circling steps before the grasp, and only their first K
   oracle     1 = (auc) read out with w = the mean share over the small pegs' pre-grasp circling of the
              learning phase instead of Eq. 4
 Needs python3-numpy (/usr/bin/python3 on Debian).
@@ -109,16 +110,17 @@ def auc(pos, neg):
     return ((pos[:, None] > neg[None, :]).sum() + 0.5 * (pos[:, None] == neg[None, :]).sum()) / (len(pos) * len(neg))
 
 
-def encounters(d, phase):
-    """(steps, is_small) per encounter of the phase: its circling steps before the first grasp (>= 3)"""
+def encounters(d, phase, first=0):
+    """(steps, is_small) per encounter of the phase: its circling steps before the first grasp (>= 3);
+    first > 0: only encounters with at least that many, and only their first ones"""
     enc = d['enc']
     eid = np.cumsum(np.r_[1, np.diff(enc) != 0])  # a new encounter whenever the attended peg changes
     sel = (d['phase'] == phase) & (d['circling'] == 1) & (d['pre'] == 1) & (enc >= 0)
     out = []
     for e in np.unique(eid[sel]):
         steps = np.nonzero(sel & (eid == e))[0]
-        if len(steps) >= 3:
-            out.append((steps, d['kind'][steps[0]] == 'small'))
+        if len(steps) >= max(3, first):
+            out.append((steps[:first] if first else steps, d['kind'][steps[0]] == 'small'))
     return out
 
 
@@ -146,7 +148,8 @@ def main():
             print(f"{name}: {len(G)} steps, max |G - logged| {np.abs(G - logged).max():.3g} "
                   f"(logged max {np.abs(logged).max():.3g})")
             continue
-        tr, te = encounters(d, 1), encounters(d, 2)
+        first = int(opts.get('first', 0))
+        tr, te = encounters(d, 1, first), encounters(d, 2, first)
         y_tr, y_te = np.array([y for _, y in tr]), np.array([y for _, y in te])
         if cmd == 'auc':
             if opts.get('oracle'):

@@ -2,7 +2,9 @@
 """Offline replay of the [S] map (Eq. 3, Kohonen update, circling trace) and Eq. 4 on a recorded run.
 
 Record (one file per trial; the file is appended to, so remove it first):
-  SMM_ENC_STEPS=FILE smm_encounter_probe EXPERIMENT TRIAL 3 [key=value ...]
+  SMM_ENC_STEPS=FILE build/tests/smm/smm_encounter_probe EXPERIMENT TRIAL 3 [key=value ...]
+A record made with other map or Eq. 4 keys than the defaults needs the same values as options here
+(e.g. beta=0.4 for model.smm_beta=0.4).
 With `model.eta=0` the recorded behaviour is the unlearned robot through all three phases (the map
 still organizes, Eq. 4 is silent), so a learning rule can be replayed on the same experience.
 
@@ -138,6 +140,9 @@ def main():
     cmd, args = sys.argv[1], sys.argv[2:]
     files = [a for a in args if '=' not in a]
     opts = {a.split('=')[0]: float(a.split('=')[1]) for a in args if '=' in a}
+    unknown = sorted(set(opts) - set(DEF) - {'first'})
+    if cmd not in ('check', 'auc', 'separability') or unknown or not files:
+        sys.exit(f"s_replay.py: {'unknown option ' + ', '.join(unknown) if unknown else 'usage'}: see the top of this file")
     rows = []
     for f in files:
         d = load(f)

@@ -32,7 +32,10 @@ Options k=v (defaults = the model's defaults):
 Needs python3-numpy (/usr/bin/python3 on Debian).
 """
 import sys
-import numpy as np
+try:
+    import numpy as np
+except ImportError:
+    sys.exit('s_replay.py needs numpy: apt-get install python3-numpy, then run it with /usr/bin/python3')
 
 DEF = dict(beta=0.8, rate=0.1, rate_final=0.01, radius=3.0, radius_final=0.7, decay=2000.0, trace=0.2,
            eta=0.05, eps=0.02, scale=1.0, contact=1.0, pre_share=0, fail_gain=0.0, comp=1.0, oracle=0, side=0,
@@ -138,12 +141,17 @@ def readouts(feat_tr, y_tr, feat_te, y_te):
 
 
 def main():
+    if len(sys.argv) < 3:
+        print(__doc__, file=sys.stderr)
+        sys.exit(2)
     cmd, args = sys.argv[1], sys.argv[2:]
     files = [a for a in args if '=' not in a]
     opts = {a.split('=')[0]: float(a.split('=')[1]) for a in args if '=' in a}
     unknown = sorted(set(opts) - set(DEF) - {'first'})
     if cmd not in ('check', 'auc', 'separability') or unknown or not files:
-        sys.exit(f"s_replay.py: {'unknown option ' + ', '.join(unknown) if unknown else 'usage'}: see the top of this file")
+        print(f"s_replay.py: {'unknown option ' + ', '.join(unknown) if unknown else 'usage'}: see the top of this file",
+              file=sys.stderr)
+        sys.exit(2)
     rows = []
     for f in files:
         d = load(f)
@@ -153,6 +161,8 @@ def main():
             logged = d['G'] - opts.get('comp', DEF['comp']) * d['A'] if opts.get('fail_gain') else d['G']
             print(f"{name}: {len(G)} steps, max |G - logged| {np.abs(G - logged).max():.3g} "
                   f"(logged max {np.abs(logged).max():.3g})")
+            if not logged.any() and G.any():
+                print("  the record's read-out is 0 throughout: made with model.eta=0? then pass eta=0")
             continue
         first = int(opts.get('first', 0))
         tr, te = encounters(d, 1, first), encounters(d, 2, first)

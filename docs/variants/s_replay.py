@@ -46,8 +46,11 @@ MIRROR = [5, 4, 3, 2, 1, 0, 7, 6]  # IR sensors left <-> right
 def load(path):
     with open(path) as f:
         m = f.readline().split()
-        assert m[0] == 'M', 'no map line: record with SMM_ENC_STEPS into a new file'
         rows = [line.split() for line in f]
+    if m[:1] != ['M'] or any(r[:1] == ['M'] for r in rows):
+        print(f"{path}: not one SMM_ENC_STEPS record (the probe appends: remove the file before recording)",
+              file=sys.stderr)
+        sys.exit(2)
     num = np.array([[float(x) for x in r[:4] + r[5:]] for r in rows])
     dim = num.shape[1] - 14
     col = lambda i, t=np.float32: num[:, i].astype(t)

@@ -5,7 +5,7 @@ Record (one file per trial; the file is appended to, so remove it first):
   SMM_ENC_STEPS=FILE build/tests/smm/smm_encounter_probe EXPERIMENT TRIAL 3 [key=value ...]
 A record made with other map or Eq. 4 keys than the defaults needs the same values as options here
 (e.g. beta=0.4 for model.smm_beta=0.4). The input scales are already in the record (its input and
-initial weights are in the run's smm_ir_scale / smm_omega_scale units), so `scale` is relative to it.
+initial weights are in the run's smm_ir_scale / smm_omega_scale units), so `scale` is relative to the run's scales.
 With `model.eta=0` the recorded behaviour is the unlearned robot through all three phases (the map
 still organizes, Eq. 4 is silent), so a learning rule can be replayed on the same experience.
 

@@ -1,4 +1,4 @@
-"""Shared by the [S] dev scripts s_pregrasp_separability.py and s_association_patterns.py (needs numpy):
+"""Shared by the [S] dev scripts s_pregrasp_separability.py, s_association_patterns.py and s_replay.py (needs numpy):
 balanced leave-one-out accuracy of simple read-outs, and the AUC."""
 import numpy as np
 

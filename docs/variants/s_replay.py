@@ -36,6 +36,7 @@ try:
     import numpy as np
 except ImportError:
     sys.exit('s_replay.py needs numpy: apt-get install python3-numpy, then run it with /usr/bin/python3')
+from s_readouts import auc  # keep s_readouts.py beside this file
 
 DEF = dict(beta=0.8, rate=0.1, rate_final=0.01, radius=3.0, radius_final=0.7, decay=2000.0, trace=0.2,
            eta=0.05, eps=0.02, scale=1.0, contact=1.0, pre_share=0, fail_gain=0.0, comp=1.0, oracle=0, side=0,
@@ -110,13 +111,6 @@ def replay(d, o):
             L = d['L'][t]
             u += f * (eta * L * trace - eps * (L + trace) * u)
     return G, acts
-
-
-def auc(pos, neg):
-    pos, neg = np.asarray(pos), np.asarray(neg)
-    if len(pos) == 0 or len(neg) == 0:
-        return float('nan')
-    return ((pos[:, None] > neg[None, :]).sum() + 0.5 * (pos[:, None] == neg[None, :]).sum()) / (len(pos) * len(neg))
 
 
 def encounters(d, phase, first=0):

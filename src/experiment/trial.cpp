@@ -149,9 +149,10 @@ class EncounterBook {
   bool gripped_ = false, collected_ = false;
 };
 
-// objects.csv: where each object stands, at the start and again once the robot has met 10
-// objects of each kind (the start of Fig 6's "after" window: collected objects have been put
-// back elsewhere and others pushed, so the drawing shows what the robot then met)
+// objects.csv: where each object stands, at the start, once the robot has met 10 objects of each
+// kind (the start of Fig 6's "after" window: collected objects have been put back elsewhere and
+// others pushed, so the drawing shows what the robot then met), at the end of each [S] phase and
+// at the end of the trial (where a trapped robot left them)
 class Layout {
  public:
   Layout(const world::World& w, TrialResult& r) : w_(w), r_(r) { write(); }
@@ -161,9 +162,9 @@ class Layout {
     for (const auto& k : w_.kinds()) all = all && book.count_of(k.name) >= kFig6EachKind;
     if (all) ten_each_ = true, write();
   }
-
- private:
   void write() {
+    if (w_.steps() == written_) return;  // one layout per step
+    written_ = w_.steps();
     std::string& rows = r_.tables["objects.csv"];
     const auto& objects = w_.objects();
     for (std::size_t i = 0; i < objects.size(); ++i)
@@ -174,6 +175,7 @@ class Layout {
   const world::World& w_;
   TrialResult& r_;
   bool ten_each_ = false;
+  long written_ = -1;
 };
 
 void trajectory_row(const world::World& w, std::int64_t trial, long step, std::string& rows) {
@@ -258,6 +260,7 @@ void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>&
   if (r.status == "ok" && book.count_of(e.run.stop_kind) < e.run.stop_encounters)
     r.status = "failed", r.reason = fmt::format("step cap {} reached", e.run.max_steps);
   if (step != last_weight_step) weights += weight_row(r.index, step, explored, model.probe());
+  layout.write();
   r.encounters = book.encounters();
 }
 
@@ -314,7 +317,11 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
     }
     snapshot.clear();
     if (phase == 1) {
-      if (++learned >= e.run.learning_encounters) phase = 2, std::fill(measured.begin(), measured.end(), 0);
+      if (++learned >= e.run.learning_encounters) {
+        phase = 2;
+        std::fill(measured.begin(), measured.end(), 0);
+        layout.write();
+      }
       continue;
     }
     ++measured[kind];
@@ -325,8 +332,10 @@ void run_smm(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop,
       model.set_learning(true);
       if (phase == 1 && e.run.learning_encounters == 0) phase = 2;
       std::fill(measured.begin(), measured.end(), 0);
+      layout.write();
     }
   }
+  layout.write();
   r.steps = step;  // an encounter still open now is unfinished and dropped
   if (r.status == "ok" && phase < 3)
     r.status = "failed", r.reason = fmt::format("step cap {} reached in the {} phase", e.run.max_steps,

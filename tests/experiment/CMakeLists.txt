@@ -16,7 +16,8 @@ add_test(NAME experiment.drop_switched COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/encou
                                                ${PROJECT_SOURCE_DIR})
 set_tests_properties(experiment.drop_switched PROPERTIES LABELS "slow" TIMEOUT 600)
 
-# objects.csv: the layout at the start and when 10 objects of each kind have been met (Fig 6)
+# objects.csv: the layout at the start, when 10 objects of each kind have been met (Fig 6), at the
+# end of each [S] phase and at the end of the trial
 add_test(NAME experiment.layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layout.sh $<TARGET_FILE:categorize>
                                         ${PROJECT_SOURCE_DIR})
 set_tests_properties(experiment.layout PROPERTIES LABELS "slow" TIMEOUT 600)

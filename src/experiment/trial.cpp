@@ -172,6 +172,8 @@ class Layout {
         rows += fmt::format("{},{},{},{},{:.4f},{:.4f}\n", r_.index, w_.steps(), i, w_.kinds()[objects[i].kind].name,
                             objects[i].x, objects[i].y);
   }
+
+ private:
   const world::World& w_;
   TrialResult& r_;
   bool ten_each_ = false;

@@ -13,7 +13,7 @@
 namespace categorize::experiment {
 
 // [H] Fig 6: the "after" trajectory begins once the robot has encountered this many objects of
-// each kind (the Fig 6 claim, its drawing, and the second layout in objects.csv)
+// each kind (the Fig 6 claim, its drawing, and the layout in objects.csv written at that step)
 constexpr int kFig6EachKind = 10;
 
 struct Encounter {

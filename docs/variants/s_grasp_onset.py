@@ -14,7 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import numpy as np
-from s_replay import DEF, MIRROR, load, readouts, replay
+from s_replay import DEF, load, mirrored_input, readouts, replay
 
 WINDOWS = ((0, 5), (5, 5), (0, 10), (10, 10), (20, 10))
 
@@ -33,16 +33,6 @@ def after_circling(d, phase, offset, length):
         if len(steps) == length:
             out.append((steps, d['kind'][idx[0]] == 'small'))
     return out
-
-
-def mirrored_input(d, es):
-    out = []
-    for s, _ in es:
-        m = d['x'][s].mean(0)
-        if m[:3].sum() < m[3:6].sum():  # the peg on the right: mirror to the left
-            m = np.r_[m[:8][MIRROR], -m[8:]]
-        out.append(m)
-    return np.array(out)
 
 
 def scores(d, share, offset, length, with_input=True):

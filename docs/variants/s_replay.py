@@ -127,6 +127,17 @@ def encounters(d, phase, first=0):
     return out
 
 
+def mirrored_input(d, es):
+    """each encounter's mean input over its steps, mirrored so that the peg is on the left"""
+    out = []
+    for s, _ in es:
+        m = d['x'][s].mean(0)
+        if m[:3].sum() < m[3:6].sum():  # the peg on the right: mirror to the left
+            m = np.r_[m[:8][MIRROR], -m[8:]]
+        out.append(m)
+    return np.array(out)
+
+
 def readouts(feat_tr, y_tr, feat_te, y_te):
     """AUC on the test encounters of: centroid difference, mean of the small class, 7 nearest neighbours"""
     wc = feat_tr[y_tr].mean(0) - feat_tr[~y_tr].mean(0)
@@ -174,14 +185,7 @@ def main():
             print(f"{name}: after phase {y_te.sum()} small / {(~y_te).sum()} large encounters, AUC {rows[-1][0]:.3f}, "
                   f"mean read-out small {s[y_te].mean():.4f} large {s[~y_te].mean():.4f}")
         elif cmd == 'separability':
-            def mean_input(es):
-                out = []
-                for s, _ in es:
-                    m = d['x'][s].mean(0)
-                    if m[:3].sum() < m[3:6].sum():  # the peg on the right: mirror to the left
-                        m = np.r_[m[:8][MIRROR], -m[8:]]
-                    out.append(m)
-                return np.array(out)
+            mean_input = lambda es: mirrored_input(d, es)
             share = acts / np.maximum(1e-6, acts.sum(1, keepdims=True))
             mean_share = lambda es: np.array([share[s].mean(0) for s, _ in es])
             r = readouts(mean_input(tr), y_tr, mean_input(te), y_te) + readouts(mean_share(tr), y_tr, mean_share(te), y_te)

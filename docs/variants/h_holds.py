@@ -5,7 +5,8 @@
 
 A hold = consecutive steps with an object glued in the gripper (ground truth, for scoring only); per hold
 the mean V1 and V9 over its value-on steps: match (plain: V1 > V9 and V1 > 0.2; conductive: V9 > V1 and
-V9 > 0.2), none (both <= 0.2) or wrong. Needs numpy (/usr/bin/python3 on Debian).
+V9 > 0.2), none (both <= 0.2) or wrong; holds without a value-on step are skipped. "first 10 holds per
+trial" counts the first 10 counted holds of each trial, both kinds together. Needs numpy (/usr/bin/python3 on Debian).
 """
 import sys, numpy as np, collections
 rows=collections.defaultdict(list)

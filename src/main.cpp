@@ -74,7 +74,9 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "override a key: --set model.beta=0.6 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
   run->add_option("--trial", options.single_trial, "run only trial K (0-based) into the run folder")
       ->check(CLI::NonNegativeNumber);
-  run->add_flag("--fresh", options.fresh, "discard an existing run folder made with another configuration");
+  run->add_flag("--fresh", options.fresh,
+                "discard an existing run folder made with another configuration or another build (a folder of "
+                "the same configuration and build is resumed)");
   run->add_flag("--quiet,-q", options.quiet, "no progress output");
   std::string shard;
   run->add_option("--shard", shard,

@@ -94,8 +94,10 @@ std::string iso_time(std::chrono::system_clock::time_point t) {
 
 
 // Writes the run-level files from the finished trials, in trial order.
+// `trials_run`: how many of the trials this invocation ran (the timing block covers only those).
 void assemble(const Experiment& e, const fs::path& out, const std::vector<TrialResult>& finished_trials, int jobs,
-              std::chrono::system_clock::time_point start, double cpu0, std::chrono::steady_clock::time_point t0) {
+              std::size_t trials_run, std::chrono::system_clock::time_point start, double cpu0,
+              std::chrono::steady_clock::time_point t0) {
   const std::string identity = run_identity(e);
   for (const auto& t : experiment::trial_tables(e)) {
     std::string text = t.header + "\n";
@@ -123,11 +125,13 @@ void assemble(const Experiment& e, const fs::path& out, const std::vector<TrialR
       "{{\n  \"program\": \"categorize\",\n  \"version\": {},\n  \"revision\": {},\n  \"build_type\": {},\n"
       "  \"experiment\": {},\n  \"model\": {},\n  \"config_hash\": \"{:016x}\",\n  \"base_seed\": {},\n"
       "  \"trials\": {},\n  \"trial_seeds\": [{}],\n  \"simulated_seconds\": {:.1f},\n  \"config\": {},\n"
-      "  \"timing\": {{\n    \"host\": {},\n    \"jobs\": {},\n    \"start\": \"{}\",\n    \"end\": \"{}\",\n"
+      "  \"timing\": {{\n    \"host\": {},\n    \"jobs\": {},\n    \"trials_run\": {},\n    \"start\": \"{}\",\n"
+      "    \"end\": \"{}\",\n"
       "    \"wall_seconds\": {:.3f},\n    \"cpu_seconds\": {:.3f},\n    \"simulated_per_cpu_second\": {:.1f}\n  }}\n}}\n",
       output::json_string(kVersion), output::json_string(kGitRevision), output::json_string(kBuildType),
       output::json_string(e.run.name), output::json_string(e.run.model), Fnv1a().text(identity).digest(), e.run.seed,
-      e.run.trials, seeds, simulated, output::json_string(identity), output::json_string(host), jobs, iso_time(start),
+      e.run.trials, seeds, simulated, output::json_string(identity), output::json_string(host), jobs, trials_run,
+      iso_time(start),
       iso_time(std::chrono::system_clock::now()), wall, cpu, cpu > 0 ? simulated / cpu : 0.0);
   output::write_atomic(out / "manifest.json", manifest);
 
@@ -254,7 +258,17 @@ int run(Experiment e, const RunOptions& o) {
     return finished_trials.back().status == "ok" ? 0 : 1;
   }
 
-  assemble(e, out, finished_trials, jobs, start, cpu0, t0);
+  // all trials were finished before this call (the same command again): nothing was run, and the
+  // manifest keeps the timing of the run that made them
+  if (todo.empty() && fs::exists(out / "manifest.json")) {
+    if (!o.quiet)
+      std::fprintf(stderr,
+                   "all %lld trials of %s were already finished: nothing run (its manifest.json keeps the timing "
+                   "of the run that made them; another --out, or deleting the folder, runs them again)\n",
+                   static_cast<long long>(e.run.trials), out.c_str());
+    return report(e, out, finished_trials);
+  }
+  assemble(e, out, finished_trials, jobs, todo.size(), start, cpu0, t0);
   return report(e, out, finished_trials);
 }
 
@@ -329,7 +343,7 @@ int merge(const fs::path& out, const std::vector<fs::path>& shards, bool fresh) 
     trials.push_back(*read_trial(out / "trials", e, static_cast<std::int64_t>(i)));
   }
   e.run.output = out.string();
-  assemble(e, out, trials, 0, start, cpu0, t0);
+  assemble(e, out, trials, 0, 0, start, cpu0, t0);
   return report(e, out, trials);
 }
 

@@ -28,6 +28,14 @@ done
 "$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/killed" --quiet >/dev/null
 diff <(fingerprint "$tmp/whole") <(fingerprint "$tmp/killed") || fail "resumed run differs from the uninterrupted one"
 
+# the same command once more: nothing is run, the folder (manifest timing included) stays as it was
+before=$(cd "$tmp/whole" && find . -type f | LC_ALL=C sort | xargs sha256sum)
+"$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/whole" > /dev/null 2> "$tmp/again.err" || fail "a finished run again should exit 0"
+[ "$(cat "$tmp/again.err")" = "all 6 trials of $tmp/whole were already finished: nothing run (its manifest.json keeps the timing of the run that made them; another --out, or deleting the folder, runs them again)" ] ||
+  fail "finished run again: $(cat "$tmp/again.err")"
+[ "$(cd "$tmp/whole" && find . -type f | LC_ALL=C sort | xargs sha256sum)" = "$before" ] || fail "running a finished run again changed its folder"
+grep -q '"trials_run": 6,' "$tmp/whole/manifest.json" || fail "manifest.json: no trials_run 6"
+
 # another configuration over the same folder: refused, exit 2, nothing changed
 before=$(fingerprint "$tmp/killed")
 set +e
@@ -50,7 +58,7 @@ code=$?
 set -e
 [ $code -eq 130 ] || fail "SIGINT should exit 130, got $code"
 grep -q "run the same command again to resume" "$tmp/int.err" || fail "no resume hint: $(cat "$tmp/int.err")"
-echo "resume: identical after $kills kills; refusal and SIGINT as documented"
+echo "resume: identical after $kills kills; a finished run is not run again; refusal and SIGINT as documented"
 
 # a folder made by another build of the program is refused too (simulated by editing program.txt)
 echo "categorize 0.0.0 (other, Release)" > "$tmp/killed/program.txt"

@@ -74,7 +74,9 @@ struct Reader {
   std::vector<Problem>& problems;
   std::vector<fs::path> stack;  // canonical paths being read, for cycle detection
 
-  void read(const fs::path& file, const std::string& shown, const Location& included_at, Settings& out) {
+  // `written`: the include entry as the including file spells it (relative to that file's folder)
+  void read(const fs::path& file, const std::string& shown, const Location& included_at, Settings& out,
+            const std::string& written = "") {
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(file, ec);
     if (std::find(stack.begin(), stack.end(), canonical) != stack.end()) {
@@ -87,7 +89,11 @@ struct Reader {
       if (included_at.file.empty())
         problems.push_back(bad_input(shown, fmt::format("cannot read the file ({})", why)).problems().front());
       else
-        problems.push_back({included_at, "include", fmt::format("cannot read \"{}\" ({})", shown, why)});
+        problems.push_back({included_at, "include",
+                            written.empty() || written == shown
+                                ? fmt::format("cannot read \"{}\" ({})", shown, why)
+                                : fmt::format("cannot read \"{}\" (\"{}\" from this file's folder; {})", shown,
+                                              written, why)});
       return;
     }
     std::stringstream buffer;
@@ -116,7 +122,7 @@ struct Reader {
         }
         const fs::path target = file.parent_path() / *name;
         fs::path shown_target = fs::path(shown).parent_path() / *name;
-        read(target, shown_target.lexically_normal().string(), at(shown, n->source()), out);
+        read(target, shown_target.lexically_normal().string(), at(shown, n->source()), out, *name);
       }
     }
     flatten(table, "", shown, out);

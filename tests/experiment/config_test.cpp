@@ -105,6 +105,14 @@ TEST_F(Files, MissingInclude) {
             Lines{"x.toml:1:12: include: cannot read \"configs/nope.toml\" (No such file or directory)"});
 }
 
+// a copy of an experiment file elsewhere: the message names the path as written and as resolved
+TEST_F(Files, MissingIncludeRelativeToTheFilesFolder) {
+  write("sub/x.toml", "include = [\"../configs/nope.toml\"]\n");
+  EXPECT_EQ(problems("sub/x.toml"),
+            Lines{"sub/x.toml:1:12: include: cannot read \"configs/nope.toml\" (\"../configs/nope.toml\" from this "
+                  "file's folder; No such file or directory)"});
+}
+
 TEST_F(Files, CircularInclude) {
   write("a.toml", "include = \"b.toml\"\n");
   write("b.toml", "include = \"a.toml\"\n");

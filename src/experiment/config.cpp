@@ -189,7 +189,7 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
         continue;
       }
       const auto guess = closest_key(key, known);
-      problems.push_back({s.where, key, guess.empty() ? "unknown key"
+      problems.push_back({s.where, key, guess.empty() ? "unknown key (every key: categorize validate --reference)"
                                                       : fmt::format("unknown key (did you mean {}?)", guess)});
       continue;
     }

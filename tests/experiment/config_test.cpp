@@ -74,6 +74,12 @@ TEST_F(Files, UnknownKeySuggestsTheClosest) {
   EXPECT_EQ(problems("x.toml"), Lines{"x.toml:2:1: model.bta: unknown key (did you mean model.beta?)"});
 }
 
+TEST_F(Files, UnknownKeyWithNoNearOnePointsToTheReference) {
+  write("x.toml", "[model]\nno_such_thing = 1\n");
+  EXPECT_EQ(problems("x.toml"),
+            Lines{"x.toml:2:1: model.no_such_thing: unknown key (every key: categorize validate --reference)"});
+}
+
 TEST_F(Files, WrongTypes) {
   write("x.toml", "[experiment]\ntrials = 4.5\nseed = \"ten\"\n");
   EXPECT_EQ(problems("x.toml"),

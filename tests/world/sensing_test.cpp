@@ -114,7 +114,9 @@ TEST(Ir, IntegratingTheConeShowsThePegsWidth) {
     EXPECT_EQ(narrow0, wide0) << gap;
     EXPECT_GT(wide1 / narrow1, last_ratio) << gap;  // the farther, the smaller a part of the cone the narrow peg fills
     last_ratio = wide1 / narrow1;
-    if (gap >= 0.02) EXPECT_GT(last_ratio, 1.2) << gap;
+    if (gap >= 0.02) {
+      EXPECT_GT(last_ratio, 1.2) << gap;
+    }
     EXPECT_LT(wide1, wide0) << gap;  // the mean over the cone is below its strongest beam
     EXPECT_NEAR(left_reading(0.5, 0.03, gap), (wide0 + wide1) / 2, 1.0) << gap;
   }

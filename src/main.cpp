@@ -164,6 +164,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "categorize: unknown subcommand '%s' (one of: %s; see --help)\n", argv[1], names.c_str());
     return kBadInput;
   }
+  // (set after the subcommands were made, which keep the footer above)
+  app.footer("`categorize SUBCOMMAND --help` shows a subcommand's options.\n"
+             "Exit codes: 0 success, 1 internal failure or a failed trial, 2 bad input, 130 interrupted.");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -76,6 +76,8 @@ TEST_F(Cli, HelpListsTheSubcommands) {
   EXPECT_NE(r.out.find("tune"), std::string::npos);
   EXPECT_NE(r.out.find("merge"), std::string::npos);
   EXPECT_NE(r.out.find("report"), std::string::npos);
+  EXPECT_NE(r.out.find("`categorize SUBCOMMAND --help` shows a subcommand's options."), std::string::npos);
+  EXPECT_EQ(run("run --help").out.find("SUBCOMMAND --help"), std::string::npos);  // only on the top level
   EXPECT_EQ(run("run --help").code, 0);
   EXPECT_EQ(run("validate --help").code, 0);
 }

@@ -2,6 +2,7 @@
 #include "report/figures.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -243,14 +244,13 @@ Figure fig6(const RunData& run, const fs::path& dir, const std::string& format, 
     canvas.text(title, cv::Point(panel * side + 12, 20), 0.5, cv::Scalar(0, 0, 0));
   }
   // the legend names the run's own object kinds (grey = striped surface), with their diameters
-  std::string grey, white;
-  for (const auto& k : e.objects) {
-    std::string& group = k.surface == "striped" ? grey : white;
-    group += fmt::format("{}{} ({:g} cm)", group.empty() ? "" : ", ", k.name, 100 * k.diameter);
-  }
-  const std::string kinds = (grey.empty() ? "" : "grey: " + grey + (white.empty() ? "" : "; ")) +
-                            (white.empty() ? "" : "white: " + white);
-  canvas.text(kinds + "; blue path, red: gripper closed, green: start", cv::Point(12, side + 24),
+  std::vector<std::string> grey, white, legend;
+  for (const auto& k : e.objects)
+    (k.surface == "striped" ? grey : white).push_back(fmt::format("{} ({:g} cm)", k.name, 100 * k.diameter));
+  if (!grey.empty()) legend.push_back(fmt::format("grey: {}", fmt::join(grey, ", ")));
+  if (!white.empty()) legend.push_back(fmt::format("white: {}", fmt::join(white, ", ")));
+  legend.push_back("blue path, red: gripper closed, green: start");
+  canvas.text(fmt::format("{}", fmt::join(legend, "; ")), cv::Point(12, side + 24),
               0.42, cv::Scalar(60, 60, 60));
   canvas.save(dir / ("fig6." + format));
   return {"fig6." + format, fmt::format("Fig 6: trajectory of trial {} before and after learning", trial)};

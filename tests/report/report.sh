@@ -11,6 +11,12 @@ check_png() {  # file width height
   file "$1" | grep -q "PNG image data, $2 x $3," || fail "$1 is not a $2x$3 PNG: $(file "$1")"
 }
 check_png "$tmp/run/report/fig6.png" 840 450
+# Fig 6's legend names the run's own object kinds (grey = striped surface) and their diameters
+[ "$m" = h ] && legend="grey: conductive (1.5 cm); white: plain (1.5 cm); " || legend="white: large (3 cm), small (1.5 cm); "
+"$bin" report "$tmp/run" --format svg --quiet
+grep -q ">${legend}blue path, red: gripper closed, green: start<" "$tmp/run/report/fig6.svg" ||
+  fail "fig6 legend: $(grep -o '>[^<]*green: start<' "$tmp/run/report/fig6.svg")"
+"$bin" report "$tmp/run" --quiet
 if [ "$m" = h ]; then
   check_png "$tmp/run/report/fig7.png" 800 500
   for f in fig8 fig9 fig10 fig11; do check_png "$tmp/run/report/$f.png" 800 700; done

@@ -12,6 +12,8 @@ constexpr int kAmbientCount = 8;   // same placement as the IR sensors
 constexpr int kCameraWidth = 160;  // pixels
 constexpr int kCameraHeight = 120;
 constexpr int kFoveaSize = 20;     // pixels, square
+// image row of the horizon by default (camera.horizon_row: the lens looks down; 60 = centred)
+constexpr double kDefaultHorizonRow = 10;
 
 struct Observation {
   std::array<double, kIrCount> ir{};            // proximity, raw 0..1023 (0 = nothing in range)

@@ -185,6 +185,10 @@ const ParamTable<WorldParams>& world_param_table() {
         // camera
         .real("camera.height", &P::camera_height, 0.03, Bounds::closed(0.005, 0.2), "m",
               "level camera 3 cm up: a 2 cm peg 5-10 cm ahead fills the lower half of the image")
+        .real("camera.horizon_row", &P::camera_horizon_row, robot::kDefaultHorizonRow, Bounds::closed(0, 120), "row",
+              "image row of the horizon; the lens is shifted down (10: the image spans 7 deg up to 54 deg down) so "
+              "the top of a 2 cm peg touching the body's front is in view; 60 = a centred lens, which shows it "
+              "only from 0.6 cm beyond the front on")
         .real("camera.forward", &P::camera_forward, 0.02, Bounds::closed(-0.03, 0.03), "m",
               "camera ahead of the robot centre")
         .real("camera.pixel_noise_sd", &P::pixel_noise_sd, 2, Bounds::closed(0, 50), "raw",

@@ -121,7 +121,7 @@ CameraScratch::CameraScratch(const WorldParams& p)
       base(kH) {
   for (int c = 0; c < kW; ++c) col_tan[c] = (kW / 2.0 - (c + 0.5)) / kFocal;
   for (int r = 0; r < kH; ++r) {
-    row_tan[r] = (kH / 2.0 - (r + 0.5)) / kFocal;
+    row_tan[r] = (p.camera_horizon_row - (r + 0.5)) / kFocal;
     const double depth = row_tan[r] < 0 ? p.camera_height / -row_tan[r] : 1e9;
     floor_level[r] = static_cast<float>(p.floor_level / (1 + depth / p.shade_distance));
     base[r] = static_cast<std::uint8_t>(row_tan[r] < 0 ? floor_level[r] : p.background_level);
@@ -224,8 +224,8 @@ void render_camera(const WorldParams& p, const Scene& s, double cam_x, double ca
       const CameraScratch::Hit& h = list[k];
       // row r sees elevation tan v_r = (kH/2 - r - 0.5) / f; covered if zlo <= zc + v_r depth <= zhi
       const double v_top = (h.zhi - zc) / h.depth, v_bot = (h.zlo - zc) / h.depth;
-      const int r0 = std::max(0, static_cast<int>(std::ceil(kH / 2.0 - 0.5 - kFocal * v_top)));
-      const int r1 = std::min(kH - 1, static_cast<int>(std::floor(kH / 2.0 - 0.5 - kFocal * v_bot)));
+      const int r0 = std::max(0, static_cast<int>(std::ceil(p.camera_horizon_row - 0.5 - kFocal * v_top)));
+      const int r1 = std::min(kH - 1, static_cast<int>(std::floor(p.camera_horizon_row - 0.5 - kFocal * v_bot)));
       const auto lit = static_cast<std::uint8_t>(std::clamp(h.level, 0.0f, 255.0f));
       if (h.band_scale <= 0) {
         for (int r = r0; r <= r1; ++r) image[r * kW + c] = lit;

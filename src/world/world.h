@@ -106,6 +106,7 @@ struct WorldParams {
   // camera.*
   double camera_height;       // m, above the floor
   double camera_forward;      // m, ahead of the robot centre
+  double camera_horizon_row;  // image row of the horizon (60 = a centred lens; less = looks down)
   double pixel_noise_sd;      // raw 0..255, Gaussian-like per pixel
   double object_albedo;       // raw, white object seen at 0 m
   double stripe_depth;        // 1, dark stripe brightness = 1 - stripe_depth*texture

@@ -256,9 +256,10 @@ TEST(Reflexes, TheFocusGateLowersTheArmOnlyOnAFocusedNearObject) {
   p.focus_memory = 0.97;
   const double span = p.arm_down - p.arm_up;
   auto lowering = [&](ReentrantModel& m, bool seen) {
-    // a plain object first far (at the horizon), then near (low in the image) and touching the front
+    // a plain object first far (at the horizon, camera.horizon_row), then near (low in the image)
+    // and touching the front
     robot::Observation o = empty_scene();
-    if (seen) object(o, 70, 52, 20, 8, false);
+    if (seen) object(o, 70, static_cast<int>(p.horizon_row) - 8, 20, 8, false);
     robot::Command c;
     for (int t = 0; t < 15; ++t) c = m.step(o), o.eye = c.eye;
     o = empty_scene();

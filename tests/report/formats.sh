@@ -31,14 +31,14 @@ for f in $figs; do
 done
 if [ "$m" = s ]; then
   # Fig 5 shows trial 0, each panel scaled to its own peak (viridis top #fde725), each encounter
-  # relative to its own peak: the fixture's trial 0 has 6 of the 8 groups (no small-right before, no
-  # small-left after), and its before-learning peaks are ~1e-40 (random map), so raw means would
+  # relative to its own peak: the fixture's trial 0 has 5 of the 8 groups (no small-right before, no
+  # small-right and no large-left after), and its before-learning peaks are ~1e-40 (random map), so raw means would
   # leave the before panels blank. Panel origins from fig5(): 10x10 cells of 14 px, pad 24 (164 px
   # apart), x from 20 (before) and 368 (after), y from 40.
   peaks=$(awk -F'"' '/<rect x=/ && /width="14"/ && /#fde725/ {
       x = $2; y = $4; col = x < 368 ? int((x - 20) / 164) : 2 + int((x - 368) / 164)
       print col "," int((y - 40) / 164) }' "$out/fig5.svg" | sort -u | tr '\n' ' ')
-  [ "$peaks" = "0,0 0,1 1,1 2,1 3,0 3,1 " ] || fail "fig5.svg: panels holding their peak colour: '$peaks'"
+  [ "$peaks" = "0,0 0,1 1,1 2,0 3,1 " ] || fail "fig5.svg: panels holding their peak colour: '$peaks'"
 fi
 "$bin" report "$tmp/run" --quiet
 check png svg

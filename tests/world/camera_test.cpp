@@ -21,7 +21,7 @@ cv::Mat image(const World& w) {
 }
 // the row whose elevation meets mid-object height at depth d
 int mid_row(const WorldParams& p, double d) {
-  return static_cast<int>(60 + 80 * (p.camera_height - 0.01) / d);
+  return static_cast<int>(p.camera_horizon_row + 80 * (p.camera_height - 0.01) / d);
 }
 // (first, last) column brighter than `level` in row r
 std::pair<int, int> bright_span(const cv::Mat& m, int r, int level) {
@@ -131,10 +131,47 @@ TEST(Camera, TallerWallBehindAShortObjectShowsAboveIt) {
   w.place_object(0, 0.8 + p.camera_forward + 0.06, 0.5);
   const cv::Mat m = image(w);
   // column 80: object rows bright, wall visible above the object's top (and above the horizon)
-  const int top_row = static_cast<int>(60 + 80 * (p.camera_height - 0.02) / 0.06);
+  const int top_row = static_cast<int>(p.camera_horizon_row + 80 * (p.camera_height - 0.02) / 0.06);
   EXPECT_GT(m.at<std::uint8_t>(top_row + 3, 80), 150);
   EXPECT_LT(m.at<std::uint8_t>(top_row - 3, 80), 130);
   EXPECT_GT(m.at<std::uint8_t>(top_row - 3, 80), p.floor_level);
+}
+
+TEST(Camera, TheHorizonRowShiftsTheWholeImage) {
+  // a lens shifted down by k rows: every row r of the centred lens's image is row r - k of the other
+  WorldParams centred = quiet_params(0.3, 0.45, 0.3), low = centred;
+  centred.camera_horizon_row = 60;
+  low.camera_horizon_row = 25;
+  World a(centred, {kind("plain", 1), kind("striped", 1, 0.015, 0.003, "striped", 0.9)}, 5);
+  World b(low, {kind("plain", 1), kind("striped", 1, 0.015, 0.003, "striped", 0.9)}, 5);
+  for (World* w : {&a, &b}) {
+    w->place_object(0, 0.37, 0.47);
+    w->place_object(1, 0.45, 0.52);
+    w->step(drive(0, 0));
+  }
+  const cv::Mat ma = image(a), mb = image(b);
+  EXPECT_EQ(cv::norm(ma.rowRange(35, 120), mb.rowRange(0, 85), cv::NORM_INF), 0);
+  EXPECT_GT(cv::norm(ma, mb, cv::NORM_INF), 100);  // the scene itself has contrast
+}
+
+TEST(Camera, APegTouchingTheFrontShowsOnlyBelowALowHorizon) {
+  // peg centre at body radius + peg radius: its top is 53 deg below the camera, rows horizon + 107..
+  for (const double horizon : {60.0, 10.0}) {
+    WorldParams p = quiet_params(0.3, 0.5, 0);
+    p.camera_horizon_row = horizon;
+    World w(p, {kind("peg", 1)}, 1);
+    w.place_object(0, 0.3 + 0.0275 + 0.0075 + 0.001, 0.5);
+    w.step(drive(0, 0));
+    const cv::Mat m = image(w);
+    const auto [c0, c1] = bright_span(m, 119, 150);
+    if (horizon == 60) {
+      EXPECT_EQ(c0, -1) << "a centred lens shows no object pixel in the bottom row";
+    } else {
+      ASSERT_GE(c0, 0);
+      EXPECT_NEAR(0.5 * (c0 + c1), 79.5, 2.0);
+      EXPECT_GT(c1 - c0, 40);  // 1.5 cm wide, 1 cm ahead of the camera
+    }
+  }
 }
 
 TEST(Camera, PixelNoiseIsConfigurable) {

@@ -148,7 +148,7 @@ ReentrantModel::ReentrantModel(const ReentrantParams& params, std::uint64_t seed
   for (int s = 0; s < 4; ++s)  // the sensors inside the 90 degree lens: 1-4
     for (int k = 0; k < kVA1; ++k) {
       const double d = cell_azimuth(k) - kSkinSite[s + 1], w = params.skin_eye_width * kDeg;
-      const double near = std::clamp((vision::cell_centre(k)[1] - robot::kCameraHeight / 2.0) / params.near_rows, 0.0, 1.0);
+      const double near = std::clamp((vision::cell_centre(k)[1] - params.horizon_row) / params.near_rows, 0.0, 1.0);
       skin_eye_[s][k] = static_cast<float>(std::exp(-d * d / (2 * w * w)) * near);
     }
   wheel_norm_ = 0;
@@ -369,7 +369,7 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   // translation from the location of attended activity: an attended spot replaces the default
   // drive; high in the image (far) it is approached fast, low in the image (near) slowly
   const double attended = std::min(1.0, std::fabs(xv));
-  const double far = best >= 0 ? std::clamp(1 - (cmd.eye[1] - robot::kCameraHeight / 2.0) / p_.near_rows, 0.0, 1.0) : 1.0;
+  const double far = best >= 0 ? std::clamp(1 - (cmd.eye[1] - p_.horizon_row) / p_.near_rows, 0.0, 1.0) : 1.0;
   // (an inverted, i.e. inhibited, spot turns the robot away but does not drive it backwards)
   const double v_visual = std::max(0.0, std::tanh(xv)) * (p_.v_creep + p_.v_approach * far);
   const double v = (p_.v_explore * (1 - attended) + v_visual) * brake * hold_still + p_.v_back * std::min(0.0, std::tanh(xh));

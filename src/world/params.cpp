@@ -184,7 +184,7 @@ const ParamTable<WorldParams>& world_param_table() {
               "Khepera encoders: 0.08 mm of wheel travel per tick")
         // camera
         .real("camera.height", &P::camera_height, 0.03, Bounds::closed(0.005, 0.2), "m",
-              "level camera 3 cm up: a 2 cm peg 5-10 cm ahead fills the lower half of the image")
+              "level camera 3 cm up (a 2 cm peg's top is 1 cm below it)")
         .real("camera.horizon_row", &P::camera_horizon_row, robot::kDefaultHorizonRow, Bounds::closed(0, 120), "row",
               "image row of the horizon; the lens is shifted down (10: the image spans 7 deg up to 54 deg down) so "
               "the top of a 2 cm peg touching the body's front is in view; 60 = a centred lens, which shows it "

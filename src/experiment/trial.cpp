@@ -12,6 +12,12 @@
 
 namespace categorize::experiment {
 
+reentrant::ReentrantParams controller_params(const Experiment& e) {
+  reentrant::ReentrantParams p = e.reentrant;
+  p.horizon_row = e.world.camera_horizon_row;
+  return p;
+}
+
 namespace {
 
 // The last `capacity` samples of a series, oldest first; preallocated, so pushing never allocates.
@@ -207,9 +213,7 @@ std::uint64_t layout_seed(const Experiment& e, const TrialResult& r) {
 void run_reentrant(const Experiment& e, TrialResult& r, const std::atomic<bool>& stop, std::atomic<long>& steps_done) {
   world::World w(e.world, e.objects, r.seed, layout_seed(e, r));
   Layout layout(w, r);
-  reentrant::ReentrantParams params = e.reentrant;
-  params.horizon_row = e.world.camera_horizon_row;  // the controller knows its own camera's mount
-  reentrant::ReentrantModel model(params, stream_seed(r.seed, 2));
+  reentrant::ReentrantModel model(controller_params(e), stream_seed(r.seed, 2));
   EncounterBook book(e.run, w, {"collected", "explored", "ignored"});
   std::string& trajectory = r.tables["trajectory.csv"];
   std::string& sync = r.tables["sync.csv"];

@@ -43,6 +43,10 @@ struct TrialResult {
 TrialResult run_trial(const Experiment& e, std::int64_t index, const std::atomic<bool>& stop,
                       std::atomic<long>& steps_done);
 
+// The [H] controller's parameters for this experiment: the model keys, and the robot's own camera
+// mount (the image row of the horizon) from camera.horizon_row.
+reentrant::ReentrantParams controller_params(const Experiment& e);
+
 // The run-level CSV files of a model, with their headers, in the order they are written.
 struct TableSpec {
   std::string file;

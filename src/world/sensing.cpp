@@ -222,7 +222,7 @@ void render_camera(const WorldParams& p, const Scene& s, double cam_x, double ca
     const CameraScratch::Hit* list = &cs.hits[static_cast<std::size_t>(c) * CameraScratch::kMaxHits];
     for (int k = cs.hit_count[c] - 1; k >= 0; --k) {
       const CameraScratch::Hit& h = list[k];
-      // row r sees elevation tan v_r = (kH/2 - r - 0.5) / f; covered if zlo <= zc + v_r depth <= zhi
+      // row r sees elevation tan v_r = (camera.horizon_row - r - 0.5) / f; covered if zlo <= zc + v_r depth <= zhi
       const double v_top = (h.zhi - zc) / h.depth, v_bot = (h.zlo - zc) / h.depth;
       const int r0 = std::max(0, static_cast<int>(std::ceil(p.camera_horizon_row - 0.5 - kFocal * v_top)));
       const int r1 = std::min(kH - 1, static_cast<int>(std::floor(p.camera_horizon_row - 0.5 - kFocal * v_bot)));

@@ -1,5 +1,6 @@
 // Experiment files: every kind of bad input gives its exact one-line message.
 #include "experiment/config.h"
+#include "experiment/trial.h"
 
 #include <gtest/gtest.h>
 
@@ -218,6 +219,11 @@ TEST_F(Files, ResolvedTomlLoadsBackToTheSameConfiguration) {
   const auto again = load_experiment(fs::path("y.toml"));
   EXPECT_EQ(resolved_toml(again).substr(resolved_toml(again).find('\n')),
             resolved_toml(e).substr(resolved_toml(e).find('\n')));
+}
+
+TEST(BuiltIn, TheControllerTakesItsHorizonRowFromTheCamera) {
+  EXPECT_EQ(controller_params(load_experiment(std::nullopt)).horizon_row, 10);
+  EXPECT_EQ(controller_params(load_experiment(std::nullopt, {"camera.horizon_row=60"})).horizon_row, 60);
 }
 
 TEST(BuiltIn, TheBuiltInDefaultIsExperimentsDefaultToml) {

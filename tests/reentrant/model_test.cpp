@@ -251,6 +251,31 @@ TEST(Reflexes, TheSkinPullsTheEyeOntoTheObjectItReports) {
   EXPECT_NEAR(ReentrantModel(p, 1).step(o).eye[0], 26, 8);
 }
 
+TEST(Reflexes, NearAndFarCountFromTheCamerasHorizonRow) {
+  // a spot at rows 40-52 straight ahead: above a centred lens's horizon (60) it is far and approached
+  // fast; 30-42 rows below a low horizon (10) it is near: slow, and the skin pulls the eye onto it
+  robot::Observation o = empty_scene();
+  object(o, 20, 40, 12, 12, false);                                      // bright, on the left
+  for (int y = 40; y < 52; ++y)
+    for (int x = W - 32; x < W - 20; ++x) o.camera[y * W + x] = 120;      // dimmer, on the right
+  ReentrantParams centred = quiet(), low = quiet();
+  centred.horizon_row = 60, low.horizon_row = 10;
+  o.ir[4] = 800;  // the right diagonal sensor reports an object
+  EXPECT_NEAR(ReentrantModel(centred, 1).step(o).eye[0], 26, 8);     // far cells: no pull
+  EXPECT_NEAR(ReentrantModel(low, 1).step(o).eye[0], W - 26, 8);     // near cells: the pull wins
+  o.ir[4] = 0;
+  const auto speed = [&](const ReentrantParams& p) {
+    robot::Command c;
+    robot::Observation s = empty_scene();
+    object(s, 74, 40, 12, 12, false);  // straight ahead
+    ReentrantModel m(p, 1);
+    for (int t = 0; t < 5; ++t) c = m.step(s), follow(s, c);
+    return 0.5 * (c.wheel_speed[0] + c.wheel_speed[1]);
+  };
+  EXPECT_GT(speed(centred), 2 * speed(low));
+  EXPECT_GT(speed(low), 0);
+}
+
 TEST(Reflexes, TheFocusGateLowersTheArmOnlyOnAFocusedNearObject) {
   ReentrantParams p = quiet();
   p.focus_memory = 0.97;

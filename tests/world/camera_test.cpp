@@ -130,7 +130,7 @@ TEST(Camera, TallerWallBehindAShortObjectShowsAboveIt) {
   World w(p, {kind("peg", 1)}, 4);
   w.place_object(0, 0.8 + p.camera_forward + 0.06, 0.5);
   const cv::Mat m = image(w);
-  // column 80: object rows bright, wall visible above the object's top (and above the horizon)
+  // column 80: object rows bright, the wall visible above the object's top
   const int top_row = static_cast<int>(p.camera_horizon_row + 80 * (p.camera_height - 0.02) / 0.06);
   EXPECT_GT(m.at<std::uint8_t>(top_row + 3, 80), 150);
   EXPECT_LT(m.at<std::uint8_t>(top_row - 3, 80), 130);
@@ -155,7 +155,7 @@ TEST(Camera, TheHorizonRowShiftsTheWholeImage) {
 }
 
 TEST(Camera, APegTouchingTheFrontShowsOnlyBelowALowHorizon) {
-  // peg centre at body radius + peg radius: its top is 53 deg below the camera, rows horizon + 107..
+  // peg 1 mm from the body's front: its top is 50 deg below the camera, rows horizon + 94..
   for (const double horizon : {60.0, 10.0}) {
     WorldParams p = quiet_params(0.3, 0.5, 0);
     p.camera_horizon_row = horizon;

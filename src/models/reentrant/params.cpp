@@ -84,7 +84,7 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
     t.real("model.v_approach", &P::v_approach, 0.05, Bounds::at_least(0), "m/s",
            "Approach speed toward an attended spot straight ahead at the horizon (far).");
     t.real("model.v_creep", &P::v_creep, 0.01, Bounds::at_least(0), "m/s",
-           "Approach speed when the attended spot is at the bottom of the image (object a few cm ahead): 1 mm per step, so the skin (4 cm range) can stop the robot with the object in the gripper's reach.");
+           "Approach speed when the attended spot is near_rows or more below the horizon (object a few cm ahead): 1 mm per step, so the skin (4 cm range) can stop the robot with the object in the gripper's reach.");
     t.real("model.near_rows", &P::near_rows, 50, Bounds::above(0), "px",
            "The approach speed falls linearly from v_creep + v_approach at the horizon (image row camera.horizon_row) to v_creep this many rows below it: a bright spot high in the image is far, low is near ([H] 3.2: location of activity -> translation).");
     t.real("model.v_back", &P::v_back, 0.04, Bounds::at_least(0), "m/s",

@@ -55,7 +55,7 @@ struct ReentrantParams {
   // motor maps and wheels
   double v_explore = 0;      // default forward drive, m/s
   double v_approach = 0;     // extra forward speed toward a bright spot, m/s
-  double v_creep = 0;        // forward speed toward an attended spot at the bottom of the image, m/s
+  double v_creep = 0;        // forward speed toward an attended spot near_rows below the horizon, m/s
   double horizon_row = robot::kDefaultHorizonRow;  // image row of the horizon: the robot's own camera mount, set
                                                   // from camera.horizon_row by the harness (not a model key)
   double near_rows = 0;      // rows below the horizon over which the approach slows to v_creep, px

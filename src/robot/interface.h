@@ -13,7 +13,7 @@ constexpr int kCameraWidth = 160;  // pixels
 constexpr int kCameraHeight = 120;
 constexpr int kFoveaSize = 20;     // pixels, square
 // image row of the horizon by default (camera.horizon_row: the lens looks down; 60 = centred)
-constexpr double kDefaultHorizonRow = 10;
+constexpr double kDefaultHorizonRow = 25;
 
 struct Observation {
   std::array<double, kIrCount> ir{};            // proximity, raw 0..1023 (0 = nothing in range)

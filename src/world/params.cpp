@@ -186,9 +186,9 @@ const ParamTable<WorldParams>& world_param_table() {
         .real("camera.height", &P::camera_height, 0.03, Bounds::closed(0.005, 0.2), "m",
               "level camera 3 cm up (a 2 cm peg's top is 1 cm below it)")
         .real("camera.horizon_row", &P::camera_horizon_row, robot::kDefaultHorizonRow, Bounds::closed(0, 120), "row",
-              "image row of the horizon; the lens is shifted down (10: the image spans 7 deg up to 54 deg down) so "
-              "the top of a 2 cm peg touching the body's front is in view; 60 = a centred lens, which shows it "
-              "only from 0.6 cm beyond the front on")
+              "image row of the horizon; the lens is shifted down (25: the image spans 17 deg up to 50 deg down) so "
+              "the top of a 2 cm peg shows from 1 mm beyond the body's front on (10: touching it, but more "
+              "trials end at the step cap); 60 = a centred lens, which shows it only from 0.6 cm beyond the front on")
         .real("camera.forward", &P::camera_forward, 0.02, Bounds::closed(-0.03, 0.03), "m",
               "camera ahead of the robot centre")
         .real("camera.pixel_noise_sd", &P::pixel_noise_sd, 2, Bounds::closed(0, 50), "raw",

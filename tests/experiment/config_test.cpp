@@ -222,7 +222,7 @@ TEST_F(Files, ResolvedTomlLoadsBackToTheSameConfiguration) {
 }
 
 TEST(BuiltIn, TheControllerTakesItsHorizonRowFromTheCamera) {
-  EXPECT_EQ(controller_params(load_experiment(std::nullopt)).horizon_row, 10);
+  EXPECT_EQ(controller_params(load_experiment(std::nullopt)).horizon_row, 25);
   EXPECT_EQ(controller_params(load_experiment(std::nullopt, {"camera.horizon_row=60"})).horizon_row, 60);
 }
 

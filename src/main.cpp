@@ -44,7 +44,7 @@ CLI::Validator key_check(const std::string& key) {
         if (!problems.empty()) return key + ": " + problems.front().message;
         const auto& s = settings.begin()->second;
         const auto problem = s.value ? experiment::run_param_table().find(key)->check(*s.value)
-                                     : std::string("must be an integer");
+                                     : fmt::format("must be an integer, not {}", text);
         return problem.empty() ? "" : key + ": " + problem;
       },
       "", "");

@@ -79,7 +79,7 @@ std::string ParamSpec::check(const Value& v) const {
                        (kind == Kind::real && (std::holds_alternative<double>(v) ||
                                                std::holds_alternative<std::int64_t>(v))) ||
                        (kind == Kind::text && std::holds_alternative<std::string>(v));
-  if (!ok_kind) return fmt::format("must be {} (allowed: {})", kind_name(kind), allowed());
+  if (!ok_kind) return fmt::format("must be {}, not {} (allowed: {})", kind_name(kind), format_value(v), allowed());
   if (kind == Kind::integer || kind == Kind::real) {
     const double x = std::holds_alternative<double>(v) ? std::get<double>(v)
                                                        : static_cast<double>(std::get<std::int64_t>(v));

@@ -38,11 +38,11 @@ TEST(Params, RejectsOutOfRangeWithTheAllowedRange) {
 
 TEST(Params, RejectsWrongKinds) {
   P p = table().defaults();
-  EXPECT_EQ(table().set(p, "count", 4.5), "must be an integer (allowed: an integer >= 0)");
-  EXPECT_EQ(table().set(p, "count", std::string("ten")), "must be an integer (allowed: an integer >= 0)");
+  EXPECT_EQ(table().set(p, "count", 4.5), "must be an integer, not 4.5 (allowed: an integer >= 0)");
+  EXPECT_EQ(table().set(p, "count", std::string("ten")), "must be an integer, not \"ten\" (allowed: an integer >= 0)");
   EXPECT_EQ(table().set(p, "surface", std::string("dotted")),
             "\"dotted\" is not allowed (allowed: one of: striped, plain)");
-  EXPECT_EQ(table().set(p, "on", std::int64_t{1}), "must be a boolean (allowed: true or false)");
+  EXPECT_EQ(table().set(p, "on", std::int64_t{1}), "must be a boolean, not 1 (allowed: true or false)");
 }
 
 TEST(Params, AcceptsAnIntegerForANumber) {

@@ -105,6 +105,10 @@ TEST_F(Cli, SeedOptionIsCheckedLikeTheKey) {
                           "9007199254740991])\n", 0), 0u) << r.out;
   }
   EXPECT_EQ(run("run --seed 18446744073709551616 --out out").code, 2);
+  const auto word = run("run --seed abc --out out");
+  EXPECT_EQ(word.code, 2);
+  EXPECT_EQ(word.out.rfind("--seed: experiment.seed: must be an integer, not \"abc\" (allowed: an integer [0, "
+                           "9007199254740991])\n", 0), 0u) << word.out;
   expect_untouched();
 }
 
@@ -137,12 +141,12 @@ TEST_F(Cli, UnknownKey) {
 
 TEST_F(Cli, NotAnInteger) {
   expect_bad("[experiment]\ntrials = 4.5\n",
-             "x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])");
+             "x.toml:2:1: experiment.trials: must be an integer, not 4.5 (allowed: an integer [1, 100000])");
 }
 
 TEST_F(Cli, AWordForANumber) {
   expect_bad("[experiment]\ntrials = \"ten\"\n",
-             "x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])");
+             "x.toml:2:1: experiment.trials: must be an integer, not \"ten\" (allowed: an integer [1, 100000])");
 }
 
 TEST_F(Cli, OutOfRange) {

@@ -84,8 +84,8 @@ TEST_F(Files, UnknownKeyWithNoNearOnePointsToTheReference) {
 TEST_F(Files, WrongTypes) {
   write("x.toml", "[experiment]\ntrials = 4.5\nseed = \"ten\"\n");
   EXPECT_EQ(problems("x.toml"),
-            (Lines{"x.toml:2:1: experiment.trials: must be an integer (allowed: an integer [1, 100000])",
-                   "x.toml:3:1: experiment.seed: must be an integer (allowed: an integer [0, 9007199254740991])"}));
+            (Lines{"x.toml:2:1: experiment.trials: must be an integer, not 4.5 (allowed: an integer [1, 100000])",
+                   "x.toml:3:1: experiment.seed: must be an integer, not \"ten\" (allowed: an integer [0, 9007199254740991])"}));
 }
 
 TEST_F(Files, OutOfRangeValues) {

@@ -125,7 +125,13 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
     if (const auto kind = kind_of(key); !kind.empty()) file_names.insert(kind);
   for (std::size_t i = 0; i < overrides.size(); ++i)
     apply_override(settings, overrides[i], static_cast<int>(i + 1), problems);
-  if (!problems.empty()) throw BadInput(problems);
+  // a file that could not be read or parsed: the keys that were read are still checked, but not
+  // the relations between keys (the missing file may have set the other key)
+  const bool complete = problems.empty();
+  auto fail = [&] {
+    std::stable_sort(problems.begin(), problems.end(), before);
+    throw BadInput(problems);
+  };
 
   Experiment e;
   e.source = file ? file->string() : "(built-in default)";
@@ -137,8 +143,10 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
   // the model decides which model.* keys exist and which objects are the default
   if (auto it = settings.find("experiment.model"); it != settings.end() && it->second.value) {
     const auto* spec = run_param_table().find("experiment.model");
-    if (auto problem = spec->check(*it->second.value); !problem.empty())
-      throw BadInput({{it->second.where, "experiment.model", problem}});
+    if (auto problem = spec->check(*it->second.value); !problem.empty()) {
+      problems.push_back({it->second.where, "experiment.model", problem});
+      fail();
+    }
     e.run.model = std::get<std::string>(*it->second.value);
   }
 
@@ -201,6 +209,8 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
     if (auto problem = sec->set(spec->key, *s.value); !problem.empty()) problems.push_back({s.where, key, problem});
   }
 
+  if (!complete) fail();
+
   // relations between keys
   auto where_of = [&](const std::string& key) {
     auto it = settings.find(key);
@@ -258,10 +268,7 @@ Experiment load_experiment(const std::optional<fs::path>& file, const std::vecto
         add_lines(ex.what());
       }
   }
-  if (!problems.empty()) {
-    std::stable_sort(problems.begin(), problems.end(), before);
-    throw BadInput(problems);
-  }
+  if (!problems.empty()) fail();
   if (e.run.name.empty()) e.run.name = file ? file->stem().string() : "default";
   if (e.run.output.empty()) e.run.output = (fs::path("out") / e.run.name).string();
   return e;

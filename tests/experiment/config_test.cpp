@@ -112,6 +112,25 @@ TEST_F(Files, MissingInclude) {
             Lines{"x.toml:1:12: include: cannot read \"configs/nope.toml\" (No such file or directory)"});
 }
 
+// the file's own problems are reported with the include's, but not relations between keys: the
+// missing file may have set the other key
+TEST_F(Files, AMissingIncludeDoesNotHideTheFilesOtherProblems) {
+  write("x.toml", "include = \"nope.toml\"\n[model]\nbta = 0.6\nfocus_ref = 0.2\n[experiment]\ntrials = 4.5\n");
+  EXPECT_EQ(problems("x.toml"),
+            (Lines{"x.toml:1:11: include: cannot read \"nope.toml\" (No such file or directory)",
+                   "x.toml:3:1: model.bta: unknown key (did you mean model.beta?)",
+                   "x.toml:6:1: experiment.trials: must be an integer, not 4.5 (allowed: an integer [1, 100000])"}));
+}
+
+TEST_F(Files, ASyntaxErrorInAnIncludeDoesNotHideTheFilesOtherProblems) {
+  write("base.toml", "[model\n");
+  write("x.toml", "include = \"base.toml\"\n[model]\nbeta = 2\n");
+  const auto p = problems("x.toml");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].rfind("base.toml:1:", 0), 0u) << p[0];
+  EXPECT_EQ(p[1], "x.toml:3:1: model.beta: 2 is out of range (allowed: a number (0, 1))");
+}
+
 // a copy of an experiment file elsewhere: the message names the path as written and as resolved
 TEST_F(Files, MissingIncludeRelativeToTheFilesFolder) {
   write("sub/x.toml", "include = [\"../configs/nope.toml\"]\n");

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
@@ -46,6 +47,7 @@ void run_trials(const experiment::Experiment& e, const std::vector<std::int64_t>
       try {
         auto r = experiment::run_trial(e, indices[k], g_stop, progress.steps);
         const bool ok = r.status == "ok";
+        progress.finished_steps.fetch_add(r.steps);
         on_finished(std::move(r));
         progress.failed.fetch_add(!ok);
         progress.done.fetch_add(1);
@@ -71,6 +73,15 @@ std::string format_duration(double s) {
   return fmt::format("{}h{:02d}m", static_cast<int>(s / 3600), static_cast<int>(s / 60) % 60);
 }
 
+double eta_seconds(const Progress& p, double elapsed) {
+  const int done = p.done.load();
+  const long steps = p.steps.load();
+  if (done == 0 || steps == 0) return -1;
+  const double mean = static_cast<double>(p.finished_steps.load()) / done;
+  const double left = std::max(0.0, mean * static_cast<double>(p.total - p.already) - static_cast<double>(steps));
+  return left * elapsed / static_cast<double>(steps);
+}
+
 ProgressLine::ProgressLine(const Progress& p, bool quiet, std::string label) : p_(p), label_(std::move(label)) {
   if (quiet) return;
   thread_ = std::thread([this] {
@@ -85,8 +96,8 @@ ProgressLine::ProgressLine(const Progress& p, bool quiet, std::string label) : p
       last = now;
       const double elapsed = std::chrono::duration<double>(now - p_.start).count();
       const int d = p_.done.load();
-      const double left = static_cast<double>(p_.total - p_.already) - d;
-      const std::string eta = d > 0 ? format_duration(elapsed / d * left) : "?";
+      const double left = eta_seconds(p_, elapsed);
+      const std::string eta = left >= 0 ? format_duration(left) : "?";
       const std::string line =
           fmt::format("{}trials {}/{} done, {} running, {} failed | {} elapsed, ETA {} | {:.0f} steps/s", label_,
                       p_.already + d, p_.total, p_.running.load(), p_.failed.load(), format_duration(elapsed), eta,

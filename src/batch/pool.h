@@ -15,7 +15,8 @@ namespace categorize::batch {
 
 struct Progress {
   std::atomic<int> running{0}, done{0}, failed{0};
-  std::atomic<long> steps{0};
+  std::atomic<long> steps{0};           // steps of every trial of this process, running ones included
+  std::atomic<long> finished_steps{0};  // steps of the trials that finished
   std::size_t total = 0;    // trials of the whole job
   std::size_t already = 0;  // finished before this process started
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -51,5 +52,9 @@ class ProgressLine {
 };
 
 std::string format_duration(double seconds);
+
+// Seconds left, from the steps still to run (the finished trials' mean length for each trial of
+// the job, less the steps run) at the speed so far; negative while no trial has finished.
+double eta_seconds(const Progress& p, double elapsed);
 
 }  // namespace categorize::batch

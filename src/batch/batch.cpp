@@ -94,9 +94,10 @@ std::string iso_time(std::chrono::system_clock::time_point t) {
 
 
 // Writes the run-level files from the finished trials, in trial order.
-// `trials_run`: how many of the trials this invocation ran (the timing block covers only those).
+// `trials_run`, `steps_run`: the trials this invocation ran and their steps (the timing block covers
+// only those).
 void assemble(const Experiment& e, const fs::path& out, const std::vector<TrialResult>& finished_trials, int jobs,
-              std::size_t trials_run, std::chrono::system_clock::time_point start, double cpu0,
+              std::size_t trials_run, long steps_run, std::chrono::system_clock::time_point start, double cpu0,
               std::chrono::steady_clock::time_point t0) {
   const std::string identity = run_identity(e);
   for (const auto& t : experiment::trial_tables(e)) {
@@ -119,6 +120,7 @@ void assemble(const Experiment& e, const fs::path& out, const std::vector<TrialR
     seeds += fmt::format("{}{}", seeds.empty() ? "" : ", ", r.seed);
   }
   const double simulated = total_steps * e.world.control_dt;
+  const double simulated_run = steps_run * e.world.control_dt;
   char host[256] = "unknown";
   ::gethostname(host, sizeof host - 1);
   const std::string manifest = fmt::format(
@@ -127,12 +129,13 @@ void assemble(const Experiment& e, const fs::path& out, const std::vector<TrialR
       "  \"trials\": {},\n  \"trial_seeds\": [{}],\n  \"simulated_seconds\": {:.1f},\n  \"config\": {},\n"
       "  \"timing\": {{\n    \"host\": {},\n    \"jobs\": {},\n    \"trials_run\": {},\n    \"start\": \"{}\",\n"
       "    \"end\": \"{}\",\n"
-      "    \"wall_seconds\": {:.3f},\n    \"cpu_seconds\": {:.3f},\n    \"simulated_per_cpu_second\": {:.1f}\n  }}\n}}\n",
+      "    \"wall_seconds\": {:.3f},\n    \"cpu_seconds\": {:.3f},\n    \"simulated_seconds_run\": {:.1f},\n"
+      "    \"simulated_per_cpu_second\": {:.1f}\n  }}\n}}\n",
       output::json_string(kVersion), output::json_string(kGitRevision), output::json_string(kBuildType),
       output::json_string(e.run.name), output::json_string(e.run.model), Fnv1a().text(identity).digest(), e.run.seed,
       e.run.trials, seeds, simulated, output::json_string(identity), output::json_string(host), jobs, trials_run,
       iso_time(start),
-      iso_time(std::chrono::system_clock::now()), wall, cpu, cpu > 0 ? simulated / cpu : 0.0);
+      iso_time(std::chrono::system_clock::now()), wall, cpu, simulated_run, cpu > 0 ? simulated_run / cpu : 0.0);
   output::write_atomic(out / "manifest.json", manifest);
 
 }
@@ -268,7 +271,7 @@ int run(Experiment e, const RunOptions& o) {
                    static_cast<long long>(e.run.trials), out.c_str());
     return report(e, out, finished_trials);
   }
-  assemble(e, out, finished_trials, jobs, todo.size(), start, cpu0, t0);
+  assemble(e, out, finished_trials, jobs, todo.size(), progress.finished_steps.load(), start, cpu0, t0);
   return report(e, out, finished_trials);
 }
 
@@ -343,7 +346,7 @@ int merge(const fs::path& out, const std::vector<fs::path>& shards, bool fresh) 
     trials.push_back(*read_trial(out / "trials", e, static_cast<std::int64_t>(i)));
   }
   e.run.output = out.string();
-  assemble(e, out, trials, 0, 0, start, cpu0, t0);
+  assemble(e, out, trials, 0, 0, 0, start, cpu0, t0);
   return report(e, out, trials);
 }
 

@@ -36,6 +36,15 @@ before=$(cd "$tmp/whole" && find . -type f | LC_ALL=C sort | xargs sha256sum)
 [ "$(cd "$tmp/whole" && find . -type f | LC_ALL=C sort | xargs sha256sum)" = "$before" ] || fail "running a finished run again changed its folder"
 grep -q '"trials_run": 6,' "$tmp/whole/manifest.json" || fail "manifest.json: no trials_run 6"
 
+# a run resumed for its last trial: the timing block counts only that trial
+for k in 0 1 2 3 4; do "$bin" run "$here/short.toml" "${longer[@]}" --trial $k --out "$tmp/part" --quiet >/dev/null; done
+"$bin" run "$here/short.toml" "${longer[@]}" --out "$tmp/part" --quiet >/dev/null
+steps5=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "steps") c = i } NR > 1 && $1 == 5 { print $c }' "$tmp/part/trials.csv")
+[ -n "$steps5" ] || fail "trials.csv: no steps of trial 5"
+grep -q '"trials_run": 1,' "$tmp/part/manifest.json" || fail "resumed manifest.json: no trials_run 1"
+grep -q "\"simulated_seconds_run\": $(awk -v s="$steps5" 'BEGIN { printf "%.1f", s * 0.1 }')," "$tmp/part/manifest.json" ||
+  fail "resumed manifest.json: simulated_seconds_run is not trial 5's $steps5 steps: $(grep simulated "$tmp/part/manifest.json")"
+
 # another configuration over the same folder: refused, exit 2, nothing changed
 before=$(fingerprint "$tmp/killed")
 set +e

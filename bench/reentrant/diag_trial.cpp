@@ -3,8 +3,8 @@
 // grip credited to the gripped object, as EncounterBook in src/experiment/trial.cpp) and prints
 // one line per encounter with what the robot's sensors and maps did during it. Ground truth is
 // used for the log only.
-//   reentrant_diag SEED STEPS [model.key=value ...] [base=1] [attend=0.09] [angle=0.6] [leave=0.14] [drop_switched=1] [every=N]
-//                  [pgm=T0,T1]  (camera images of steps T0..T1 to /tmp/cam_T.pgm)
+//   reentrant_diag SEED STEPS [model.key=value | world key=value (camera.horizon_row=10) ...] [base=1] [attend=0.09] [angle=0.6] [leave=0.14] [drop_switched=1] [every=N]
+//                  [near=T] (the objects near the robot at step T, a snapshot in /tmp/near_T) [pgm=T0,T1]  (camera images of steps T0..T1 to /tmp/cam_T.pgm)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,16 +31,17 @@ struct Stats {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: reentrant_diag SEED STEPS [model.key=value ...]\n");
+    std::fprintf(stderr, "usage: reentrant_diag SEED STEPS [model.key=value | world key=value ...] [base=S] [every=N] [near=T] ...\n");
     return 2;
   }
   const std::uint64_t seed = std::strtoull(argv[1], nullptr, 10);
   const long steps = std::atol(argv[2]);
   double attend = 0.09, angle = 0.6, leave = 0.14;
   bool drop_switched = true;  // encounter.drop_switched
-  long every = 0, pgm0 = -1, pgm1 = -1;
+  long every = 0, pgm0 = -1, pgm1 = -1, near_at = -1;
   std::uint64_t base = 1;  // the run's base seed: SEED is the trial index within it
   reentrant::ReentrantParams p = reentrant::default_reentrant_params();
+  world::WorldParams wp = world::default_world_params();
   for (int i = 3; i < argc; ++i) {
     std::string a = argv[i];
     const auto eq = a.find('=');
@@ -52,19 +53,24 @@ int main(int argc, char** argv) {
     if (k == "drop_switched") { drop_switched = v != "0"; continue; }
     if (k == "every") { every = std::atol(v.c_str()); continue; }
     if (k == "base") { base = std::strtoull(v.c_str(), nullptr, 10); continue; }
+    if (k == "near") { near_at = std::atol(v.c_str()); continue; }
     if (k == "pgm") { std::sscanf(v.c_str(), "%ld,%ld", &pgm0, &pgm1); continue; }
+    // model.* keys, or world keys (camera.*, physics.*, ...)
+    const auto& world_table = world::world_param_table();
     const auto* spec = reentrant::reentrant_param_table().find(k);
+    const bool of_world = !spec && (spec = world_table.find(k));
     if (!spec) { std::fprintf(stderr, "unknown %s\n", k.c_str()); return 2; }
     Value val;
     if (spec->kind == Kind::boolean) val = (v == "true");
     else if (spec->kind == Kind::integer) val = static_cast<std::int64_t>(std::atol(v.c_str()));
     else val = std::atof(v.c_str());
-    const auto problem = reentrant::reentrant_param_table().set(p, k, val);
+    const auto problem = of_world ? world_table.set(wp, k, val) : reentrant::reentrant_param_table().set(p, k, val);
     if (!problem.empty()) { std::fprintf(stderr, "%s: %s\n", k.c_str(), problem.c_str()); return 2; }
   }
+  p.horizon_row = wp.camera_horizon_row;  // as the harness (experiment::controller_params)
   world::OdeLibrary ode;
   const std::uint64_t trial_seed_v = trial_seed(base, seed);
-  world::World w(world::default_world_params(), world::default_objects_h(), trial_seed_v);
+  world::World w(wp, world::default_objects_h(), trial_seed_v);
   reentrant::ReentrantModel m(p, stream_seed(trial_seed_v, 2));
   const auto& kinds = w.kinds();
   Stats s;
@@ -160,6 +166,20 @@ int main(int argc, char** argv) {
                   o.conductivity, q.texture, q.fovea_gate, q.v1, q.v9, q.h1, q.h9, q.va1_peak, q.va2_inh, q.ha2_inh,
                   q.ha1_front, q.frustration, q.value, c.wheel_speed[0], c.wheel_speed[1], o.wheel_speed[0], o.wheel_speed[1], c.arm, c.gripper, c.eye[0],
                   c.eye[1], cur, w.held_object(), w.object_between_fingers(), w.held_object() >= 0 ? w.objects()[w.held_object()].z : 0.0);
+    if (t == near_at) {  // the objects within 10 cm of the robot, in its frame
+      std::printf("  near at %ld: robot %.4f %.4f heading %.3f tilt %.3f (snapshot in /tmp/near_%ld)\n", t, pose.x, pose.y,
+                  pose.heading, w.robot_tilt(), t);
+      world::write_snapshot(w, "/tmp/near_" + std::to_string(t));
+      for (std::size_t i = 0; i < w.objects().size(); ++i) {
+        const auto& ob = w.objects()[i];
+        const double d = std::hypot(ob.x - pose.x, ob.y - pose.y);
+        if (!ob.present || d > 0.1) continue;
+        const double b = std::remainder(std::atan2(ob.y - pose.y, ob.x - pose.x) - pose.heading, 2 * M_PI);
+        std::printf("    object %zu %-10s at %.4f %.4f z %.4f %s: %.1f mm from the centre, bearing %+.0f deg\n", i,
+                    kinds[ob.kind].name.c_str(), ob.x, ob.y, ob.z, ob.upright ? "upright" : "TOPPLED", d * 1000,
+                    b * 180 / M_PI);
+      }
+    }
     if (w.held_object() >= 0 && w.held_object_lifted()) {
       // as the harness: the encounter under way ends "collected", whichever object was lifted
       if (cur >= 0 && cur != w.held_object()) {

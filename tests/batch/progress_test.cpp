@@ -2,37 +2,36 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 using namespace categorize::batch;
+
+namespace {
+
+// a job of `total` trials, `already` of them finished before this call, `done` since, whose
+// finished trials ran `finished_steps` of the `steps` run so far
+std::unique_ptr<Progress> progress(std::size_t total, std::size_t already, int done, long finished_steps, long steps) {
+  auto p = std::make_unique<Progress>();
+  p->total = total, p->already = already, p->done = done, p->finished_steps = finished_steps, p->steps = steps;
+  return p;
+}
+
+}  // namespace
 
 // 4 trials on 2 jobs: one finished after 1000 steps, the two running ones have 1500 between them,
 // at 250 steps/s: 4000 steps expected, 1500 left, 6 s (counting finished trials, 30 s)
 TEST(Progress, TheEtaCountsTheStepsLeftAtTheSpeedSoFar) {
-  Progress p;
-  p.total = 4;
-  p.done = 1;
-  p.finished_steps = 1000;
-  p.steps = 2500;
-  EXPECT_DOUBLE_EQ(eta_seconds(p, 10.0), 6.0);
+  EXPECT_DOUBLE_EQ(eta_seconds(*progress(4, 0, 1, 1000, 2500), 10.0), 6.0);
 }
 
 TEST(Progress, TheEtaLeavesOutTrialsFinishedBeforeAResume) {
-  Progress p;
-  p.total = 10;
-  p.already = 8;
-  p.done = 1;
-  p.finished_steps = 1000;
-  p.steps = 1500;
-  EXPECT_DOUBLE_EQ(eta_seconds(p, 3.0), 1.0);
+  EXPECT_DOUBLE_EQ(eta_seconds(*progress(10, 8, 1, 1000, 1500), 3.0), 1.0);
 }
 
 TEST(Progress, TheEtaIsUnknownUntilATrialFinishesAndNeverNegative) {
-  Progress p;
-  p.total = 2;
-  p.steps = 500;
-  EXPECT_LT(eta_seconds(p, 1.0), 0);
-  p.done = 1;
-  p.finished_steps = 100;  // the running trial is longer than the finished one
-  EXPECT_DOUBLE_EQ(eta_seconds(p, 1.0), 0.0);
+  EXPECT_LT(eta_seconds(*progress(2, 0, 0, 0, 500), 1.0), 0);
+  // the running trial is longer than the finished one
+  EXPECT_DOUBLE_EQ(eta_seconds(*progress(2, 0, 1, 100, 500), 1.0), 0.0);
 }
 
 TEST(Progress, DurationsReadAsSecondsMinutesOrHours) {

@@ -86,6 +86,7 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
   // Figs 8, 9: synchronisation
   const auto& sync = run.table("sync.csv");
   std::vector<double> ratio_early, ratio_late, corr_vh, corr_ha;
+  long flat_vh = 0, flat_ha = 0, n_windows = 0;  // second-half windows, over all trials
   for (const auto& [trial, rows] : by_trial(sync)) {
     if (rows.empty()) continue;
     const double last_step = sync.number(rows.back(), "step");
@@ -96,7 +97,11 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
       const double level = std::max(sync.number(i, "v1h1"), sync.number(i, "v9h9"));
       if (step < 300) early += level, ++ne;
       if (step > 2 * last_step / 3) late_level += level, ++nl;
-      if (step > last_step / 2) cv += sync.number(i, "corr_v1h1_v9h9"), ch += sync.number(i, "corr_ha2va2_inh"), ++nh;
+      if (step > last_step / 2) {
+        const double rv = sync.number(i, "corr_v1h1_v9h9"), rh = sync.number(i, "corr_ha2va2_inh");
+        cv += rv, ch += rh, ++nh;
+        flat_vh += rv == 0, flat_ha += rh == 0, ++n_windows;  // a flat series has no correlation: 0
+      }
     }
     if (ne && nl) ratio_early.push_back(early / ne), ratio_late.push_back(late_level / nl);
     if (nh) corr_vh.push_back(cv / nh), corr_ha.push_back(ch / nh);
@@ -107,8 +112,14 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
                              se.mean > 0 ? sla.mean / se.mean : 0.0, se.n),
                  se.n > 0 && sla.mean >= 3 * se.mean});
   const auto svh = stat(corr_vh), sha = stat(corr_ha);
-  add("Fig 8", "V1H1-V9H9 correlation over the second half <= -0.5", "about -0.9", svh, svh.mean <= -0.5);
-  add("Fig 9", "HA2-VA2 inhibitory correlation over the second half >= 0.7", "up to 1.0", sha, sha.mean >= 0.7);
+  // (how many windows had one series flat, i.e. one couple or population silent: they count 0)
+  auto flat = [&](long k) {
+    return n_windows ? fmt::format("; {:.0f} % of the windows flat, counted 0", 100.0 * k / n_windows) : std::string();
+  };
+  out.push_back({"Fig 8", "V1H1-V9H9 correlation over the second half <= -0.5", "about -0.9", svh.text() + flat(flat_vh),
+                 svh.n > 0 && svh.mean <= -0.5});
+  out.push_back({"Fig 9", "HA2-VA2 inhibitory correlation over the second half >= 0.7", "up to 1.0",
+                 sha.text() + flat(flat_ha), sha.n > 0 && sha.mean >= 0.7});
 
   // Figs 10, 11: weights
   const auto& w = run.table("weights.csv");

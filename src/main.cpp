@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <opencv2/core/utility.hpp>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -152,6 +153,27 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000000));
   snapshot->add_option("--out", snapshot_out, "folder for camera.png, fovea.png, arena.png, sensors.csv")
       ->capture_default_str();
+  std::optional<std::array<int, 2>> snapshot_eye;
+  constexpr int kHalfFovea = robot::kFoveaSize / 2;
+  snapshot
+      ->add_option_function<std::string>(
+          "--eye",
+          [&](const std::string& text) {
+            std::array<int, 2> eye{};
+            char rest = 0;
+            if (std::sscanf(text.c_str(), "%d,%d%c", &eye[0], &eye[1], &rest) != 2 || eye[0] < kHalfFovea ||
+                eye[0] > robot::kCameraWidth - kHalfFovea || eye[1] < kHalfFovea ||
+                eye[1] > robot::kCameraHeight - kHalfFovea)
+              throw CLI::ValidationError(
+                  "--eye", fmt::format("\"{}\" is not X,Y with X in [{}, {}] and Y in [{}, {}] (camera pixels, the "
+                                       "fovea inside the image)",
+                                       text, kHalfFovea, robot::kCameraWidth - kHalfFovea, kHalfFovea,
+                                       robot::kCameraHeight - kHalfFovea));
+            snapshot_eye = eye;
+          },
+          "point the eye (the fovea's centre) at camera pixel X,Y during the scripted steps (needs --steps 1 or more; "
+          "default: the image centre)")
+      ->type_name("X,Y");
   snapshot->add_option("--set", sets, "override a key: --set objects.plain.count=5 (repeatable)")->expected(1)->allow_extra_args(false)->take_all();
 
   std::string names;
@@ -202,6 +224,8 @@ int main(int argc, char** argv) {
       return tuning::tune(e, tune_options);
     }
     if (*snapshot) {
+      if (snapshot_eye && snapshot_steps == 0)
+        throw experiment::bad_input("--eye", "needs --steps 1 or more: the eye moves to a commanded point in a step");
       const auto e = experiment::load_experiment(optional_path(snapshot_file), sets);
       std::error_code ec;
       if (fs::exists(snapshot_out) && !fs::is_directory(snapshot_out))
@@ -211,7 +235,11 @@ int main(int argc, char** argv) {
       const std::uint64_t seed = snapshot_seed >= 0 ? static_cast<std::uint64_t>(snapshot_seed)
                                                     : trial_seed(static_cast<std::uint64_t>(e.run.seed), 0);
       world::World w(e.world, e.objects, seed);
-      for (std::int64_t s = 0; s < snapshot_steps; ++s) w.step(world::scripted_command(s));
+      for (std::int64_t s = 0; s < snapshot_steps; ++s) {
+        auto command = world::scripted_command(s);
+        if (snapshot_eye) command.eye = *snapshot_eye;
+        w.step(command);
+      }
       world::write_snapshot(w, snapshot_out);
       std::printf("snapshot of %s (seed %llu, %lld steps) written to %s/: camera.png fovea.png arena.png sensors.csv\n",
                   e.source.c_str(), static_cast<unsigned long long>(seed), static_cast<long long>(snapshot_steps),

@@ -119,6 +119,26 @@ TEST_F(Cli, SnapshotIntoAFileIsBadInput) {
   EXPECT_EQ(r.out, "blocker: cannot create the snapshot folder (a file of that name exists)\n");
 }
 
+// --eye points the fovea during the scripted steps; a point that puts the fovea off the image, or
+// no step to move the eye in, is bad input and writes nothing
+TEST_F(Cli, SnapshotEyeIsWhereTheFoveaIs) {
+  const auto r = run("snapshot --steps 2 --eye 137,57 --out out/snap");
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in("out/snap/sensors.csv");
+  std::stringstream csv;
+  csv << in.rdbuf();
+  EXPECT_NE(csv.str().find("\neye_x,137\neye_y,57\n"), std::string::npos) << csv.str();
+  fs::remove_all("out/snap");
+  auto bad = run("snapshot --steps 2 --eye 151,57 --out out/snap");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out.rfind("--eye: \"151,57\" is not X,Y with X in [10, 150] and Y in [10, 110] (camera pixels, the "
+                          "fovea inside the image)\n", 0), 0u) << bad.out;
+  bad = run("snapshot --eye 80,60 --out out/snap");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.out, "--eye: needs --steps 1 or more: the eye moves to a commanded point in a step\n");
+  expect_untouched();
+}
+
 TEST_F(Cli, BadOptionIsBadInput) {
   const auto r = run("run --trials 0 --out out");
   EXPECT_EQ(r.code, 2) << r.out;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # scripts/claims-over-seeds.sh on the golden [H] case: the run of its own seed (11) is the golden
 # run; claims.csv has one row per claim and seed, agreeing with each report.md; a second call
-# re-runs nothing; bad seeds and bad --set values exit 2 with the message.
+# re-runs nothing; bad seeds and bad --set values exit 2 with the message; scripts/compare-claims.sh
+# reads the folder back (per-claim means and counts, totals).
 # Arguments: BIN SOURCE_DIR
 set -euo pipefail
 bin=$1
@@ -38,4 +39,18 @@ rc=0; msg=$("$script" "$exp" "11 x" 2>&1) || rc=$?
 rc=0; msg=$(OUT=$tmp/bad "$script" "$exp" "11" --set model.beta=3 2>&1) || rc=$?
 [ $rc -eq 2 ] || fail "bad --set: exit $rc"
 grep -qx -- '--set #1: model.beta: 3 is out of range (allowed: a number (0, 1))' <<< "$msg" || fail "bad --set: $msg"
+# scripts/compare-claims.sh on the same folder twice: per-claim means and counts, totals
+cmpout=$("$src/scripts/compare-claims.sh" "$tmp/out" "$tmp/out/") || fail "compare-claims exit $?"
+total=$(grep -c ',yes$' "$tmp/out/claims.csv" || true)
+grep -qE "^claims held +$total of 28 +$total of 28$" <<< "$cmpout" || fail "compare-claims totals: $cmpout"
+mean5=$(awk -F'","' '/first 5 plain/ { split($2, m, " "); s += m[1]; n++ } END { printf "%.3f", s / n }' "$tmp/out/claims.csv")
+held5=$(grep -c 'first 5 plain.*,yes$' "$tmp/out/claims.csv" || true)
+grep -qE "^Fig 7 first 5 plain encounters explored >= 90 % +$mean5 +$held5/2 +$mean5 +$held5/2 *$" <<< "$cmpout" ||
+  fail "compare-claims: Fig 7 first 5 should read $mean5 $held5/2: $cmpout"
+failed=$(cat "$tmp"/out/seed-*/trials.csv | awk -F, '$4 != "ok" && $4 != "status"' | wc -l)
+grep -qE "^trials failed \(e.g. at the step cap\) +$failed of [0-9]+ +$failed of [0-9]+$" <<< "$cmpout" ||
+  fail "compare-claims failed trials: $cmpout"
+rc=0; msg=$("$src/scripts/compare-claims.sh" "$tmp/nothing" 2>&1) || rc=$?
+[ $rc -eq 2 ] && [ "$msg" = "$tmp/nothing: no claims.csv (a folder of scripts/claims-over-seeds.sh)" ] ||
+  fail "compare-claims on a missing folder: exit $rc, $msg"
 echo "claims over seeds: ok"

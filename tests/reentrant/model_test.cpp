@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "support/alloc_counter.h"
 
@@ -316,6 +318,39 @@ TEST(Reflexes, EmptyGraspAtAWallEndsInBackingOff) {
     backed |= c.wheel_speed[0] + c.wheel_speed[1] < -0.02 && c.arm < p.arm_up + 1;
   }
   EXPECT_TRUE(backed);
+}
+
+// a wall ahead that the arm cannot reach down to (it stays up): the empty-grasp inhibition holds;
+// with model.held_turn_after the robot turns on the spot once it has held that long, for
+// held_turn_time, then drives as before; off (0), it never turns on the spot
+TEST(Reflexes, AHeldInhibitionTurnsTheRobotOnTheSpotOnlyIfAsked) {
+  auto run = [](double after, std::vector<int>& turning_steps, long& first_held) {
+    ReentrantParams p = quiet();
+    p.held_turn_after = after, p.held_turn_rate = 1.5, p.held_turn_time = 2.0;
+    ReentrantModel m(p, 1);
+    robot::Observation o = empty_scene();
+    o.ir = {0, 400, 800, 800, 400, 0, 0, 0};
+    first_held = -1;
+    for (int t = 0; t < 300; ++t) {
+      const auto c = m.step(o);
+      o.arm = p.arm_up, o.gripper = c.gripper;  // the arm stays up
+      if (first_held < 0 && m.probe().frustration > p.frustration_threshold) first_held = t;
+      const double turn = 1.5 * p.wheel_base / 2;
+      if (std::fabs(c.wheel_speed[0] + c.wheel_speed[1]) < 1e-12 && std::fabs(std::fabs(c.wheel_speed[0]) - turn) < 1e-12)
+        turning_steps.push_back(t);
+    }
+  };
+  std::vector<int> turning, off;
+  long held = -1, held_off = -1;
+  run(5.0, turning, held);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(turning.size(), 20u * (turning.size() / 20));  // whole turns of 20 steps
+  ASSERT_FALSE(turning.empty());
+  EXPECT_EQ(turning.front(), held + 49);  // the 50th held step: 5 s
+  EXPECT_EQ(turning[19], turning.front() + 19);
+  run(0.0, off, held_off);
+  EXPECT_EQ(held_off, held);
+  EXPECT_TRUE(off.empty());
 }
 
 TEST(Reflexes, EmptyGraspNeedsAGraspThatFoundNothing) {

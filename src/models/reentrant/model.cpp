@@ -373,9 +373,21 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   // (an inverted, i.e. inhibited, spot turns the robot away but does not drive it backwards)
   const double v_visual = std::max(0.0, std::tanh(xv)) * (p_.v_creep + p_.v_approach * far);
   const double v = (p_.v_explore * (1 - attended) + v_visual) * brake * hold_still + p_.v_back * std::min(0.0, std::tanh(xh));
+  // DEVIATION [H] (held-inhibition turn, model.held_turn_after; off by default): an empty-grasp
+  // inhibition held this long turns the robot on the spot, away from what holds it
+  held_steps_ = frustration_ > p_.frustration_threshold ? held_steps_ + 1 : 0;
+  if (p_.held_turn_after > 0 && turn_steps_ == 0 && held_steps_ * p_.step >= p_.held_turn_after) {
+    turn_steps_ = std::lround(p_.held_turn_time / p_.step);
+    turn_sign_ = wander_ >= 0 ? 1 : -1;
+    held_steps_ = 0;
+  }
+  const bool turning = turn_steps_ > 0;
+  if (turning) --turn_steps_;
   for (int w = 0; w < 2; ++w) {
     const double side = w == 0 ? -1 : 1;  // left wheel slower for a left (positive) turn
-    cmd.wheel_speed[w] = std::clamp(v + side * omega * p_.wheel_base / 2, -p_.v_max, p_.v_max);
+    const double speed = turning ? side * turn_sign_ * p_.held_turn_rate * p_.wheel_base / 2
+                                 : v + side * omega * p_.wheel_base / 2;
+    cmd.wheel_speed[w] = std::clamp(speed, -p_.v_max, p_.v_max);
   }
   // arm motor map: lowering drive from the front contact and the arm's own feedback; holding
   // (barrier + closed gripper) cancels it: the arm lifts what it grasped

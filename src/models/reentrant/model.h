@@ -153,6 +153,9 @@ class ReentrantModel {
 
   // slow state
   double frustration_ = 0;               // empty-grasp integrator
+  long held_steps_ = 0;                  // steps the empty-grasp inhibition has been held
+  long turn_steps_ = 0;                  // steps left of a held-inhibition turn
+  double turn_sign_ = 1;
   double arm_command_level_ = 0;         // last arm lowering command 0..1 (efference copy)
   double grip_command_level_ = 0;        // last gripper closing command 0..1 (efference copy)
   double last_grip_pos_ = 0;             // last gripper reading 0..1

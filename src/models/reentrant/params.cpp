@@ -141,6 +141,12 @@ const ParamTable<ReentrantParams>& reentrant_param_table() {
            "Empty-grasp level above which it inhibits HA1: ~1 s of fingers closed on nothing, ~2-4 s of an arm stalled at a wall.");
     t.real("model.frustration_gain", &P::frustration_gain, 8.0, Bounds::at_least(0), "1",
            "Inhibition per unit of empty-grasp level above threshold: subtracted from the HA1 gain (inverts it: gripper opens, arm lifts, the robot backs off and turns away from the contact) and multiplied into VA1 as 1 - level (silences vision without inverting it).");
+    t.real("model.held_turn_after", &P::held_turn_after, 0.0, Bounds::at_least(0), "s",
+           "DEVIATION [H] (paper silent; 0 = off, the default): once the empty-grasp inhibition has been above its threshold this long without a break, the robot turns on the spot (held_turn_rate for held_turn_time, in the direction of its wander). A held inhibition normally lasts 2-8 s (median 2.3 s, longest 15.6 s in 4000 steps of seed 1 trial 1), while the robot passes a touched plain peg; in the step-cap stalemates it lasts to the cap (20,000 steps), the robot standing where the back-off and the default forward drive cancel (docs/model-reentrant.md, section \"Held-out seeds for epsilon 0.12\").");
+    t.real("model.held_turn_rate", &P::held_turn_rate, 1.5, Bounds::at_least(0), "rad/s",
+           "Turn rate of the held-inhibition turn: the wheels at +-rate x wheel_base / 2 (0.04 m/s), within what the robot's other drives command.");
+    t.real("model.held_turn_time", &P::held_turn_time, 2.0, Bounds::at_least(0), "s",
+           "Length of the held-inhibition turn: 2 s at 1.5 rad/s is ~170 deg, the robot then faces away from what held it.");
     return t;
   }();
   return table;

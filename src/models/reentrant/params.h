@@ -88,6 +88,9 @@ struct ReentrantParams {
   double frustration_alpha = 0;
   double frustration_threshold = 0;
   double frustration_gain = 0;
+  double held_turn_after = 0;  // s of held empty-grasp inhibition before a turn on the spot (0 = off)
+  double held_turn_rate = 0;   // rad/s
+  double held_turn_time = 0;   // s
 };
 
 const ParamTable<ReentrantParams>& reentrant_param_table();

@@ -71,8 +71,9 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
       if (n) collected.push_back(100.0 * col / n);
     }
   }
-  auto add = [&](std::string fig, std::string what, std::string paper, const Stat& s, bool holds, int digits = 2) {
-    out.push_back({std::move(fig), std::move(what), std::move(paper), s.text(digits), holds && s.n > 0});
+  auto add = [&](std::string fig, std::string what, std::string paper, const Stat& s, bool holds, int digits = 2,
+                 const std::string& note = "") {
+    out.push_back({std::move(fig), std::move(what), std::move(paper), s.text(digits) + note, holds && s.n > 0});
   };
   const auto s5 = stat(first5), sfi = stat(first_ignore), sl = stat(late), s40 = stat(ignored40), sc = stat(collected);
   add("Fig 7", "first 5 plain encounters explored >= 90 %", "100 %", s5, s5.mean >= 90, 1);
@@ -116,10 +117,10 @@ void h_claims(const RunData& run, std::vector<Claim>& out) {
   auto flat = [&](long k) {
     return n_windows ? fmt::format("; {:.0f} % of the windows flat, counted 0", 100.0 * k / n_windows) : std::string();
   };
-  out.push_back({"Fig 8", "V1H1-V9H9 correlation over the second half <= -0.5", "about -0.9", svh.text() + flat(flat_vh),
-                 svh.n > 0 && svh.mean <= -0.5});
-  out.push_back({"Fig 9", "HA2-VA2 inhibitory correlation over the second half >= 0.7", "up to 1.0",
-                 sha.text() + flat(flat_ha), sha.n > 0 && sha.mean >= 0.7});
+  add("Fig 8", "V1H1-V9H9 correlation over the second half <= -0.5", "about -0.9", svh, svh.mean <= -0.5, 2,
+      flat(flat_vh));
+  add("Fig 9", "HA2-VA2 inhibitory correlation over the second half >= 0.7", "up to 1.0", sha, sha.mean >= 0.7, 2,
+      flat(flat_ha));
 
   // Figs 10, 11: weights
   const auto& w = run.table("weights.csv");

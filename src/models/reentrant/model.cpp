@@ -374,7 +374,8 @@ robot::Command ReentrantModel::act(const robot::Observation& obs) {
   const double v_visual = std::max(0.0, std::tanh(xv)) * (p_.v_creep + p_.v_approach * far);
   const double v = (p_.v_explore * (1 - attended) + v_visual) * brake * hold_still + p_.v_back * std::min(0.0, std::tanh(xh));
   // DEVIATION [H] (held-inhibition turn, model.held_turn_after; off by default): an empty-grasp
-  // inhibition held this long turns the robot on the spot, away from what holds it
+  // inhibition held this long turns the robot on the spot, in its wander's direction (~170 deg at
+  // the defaults: it then faces away from what held it)
   held_steps_ = frustration_ > p_.frustration_threshold ? held_steps_ + 1 : 0;
   if (p_.held_turn_after > 0 && turn_steps_ == 0 && held_steps_ * p_.step >= p_.held_turn_after) {
     turn_steps_ = std::lround(p_.held_turn_time / p_.step);
